@@ -11,7 +11,13 @@ foreach(module ${solid_modules})
 endforeach()
 add_library(couplet_solid STATIC ${COUPLET_SOLID_SOURCES})
 target_include_directories(couplet_solid PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(couplet_solid PUBLIC Eigen3::Eigen)
+# SuiteSparse 5 (Debian 12) ships no CMake package: find CHOLMOD directly.
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig REQUIRED)
+target_include_directories(couplet_solid SYSTEM PUBLIC ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(couplet_solid PUBLIC Eigen3::Eigen ${CHOLMOD_LIBRARY}
+                      ${SUITESPARSECONFIG_LIBRARY})
 set_target_properties(couplet_solid PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 add_executable(couplet-solid app/main.cpp)

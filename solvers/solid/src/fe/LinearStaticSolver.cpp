@@ -2,6 +2,7 @@
 #include "fe/LinearStaticSolver.hpp"
 
 #include "element/ReferenceElement.hpp"
+#include "fe/ActiveConditions.hpp"
 #include "fe/ElementLoads.hpp"
 #include "fe/ElementStiffness.hpp"
 #include "fe/LinearElasticMaterial.hpp"
@@ -16,73 +17,6 @@
 #include <utility>
 
 namespace couplet::solid::fe {
-namespace {
-
-/// The *MATERIAL of every element (index into Model::elements), from *SOLID SECTION.
-std::vector<const model::Material *> elementMaterials(const model::Model &model)
-{
-  std::vector<const model::Material *> materials(model.elements.size(), nullptr);
-  for (const model::SolidSection &section : model.sections) {
-    const model::Material &material = model.materials.at(section.material);
-    for (int id : model.elementSets.at(section.elset).elements) {
-      materials[model.elementIndex.at(id)] = &material;
-    }
-  }
-  return materials;
-}
-
-element::NodeCoordinates coordinates(const model::Model &model, const model::Element &e)
-{
-  element::NodeCoordinates X(static_cast<Eigen::Index>(e.nodes.size()), 3);
-  for (std::size_t a = 0; a < e.nodes.size(); ++a) {
-    const auto &x = model.nodes[model.nodeIndex.at(e.nodes[a])].x;
-    X.row(static_cast<Eigen::Index>(a)) << x[0], x[1], x[2];
-  }
-  return X;
-}
-
-/// The loads and boundary conditions in force in step @p last (OP=MOD carry-over).
-struct ActiveConditions {
-  std::map<int, double> prescribed;              ///< dof -> value
-  std::map<int, double> concentrated;            ///< dof -> value
-  std::map<std::pair<int, int>, double> pressure; ///< (element id, face) -> p
-  std::map<int, std::pair<const model::GravityLoad *, Eigen::Vector3d>> gravity; ///< element id
-};
-
-ActiveConditions activeConditions(const model::Model &model, const DofMap &dofs,
-                                  std::size_t last)
-{
-  ActiveConditions c;
-  auto addBoundaries = [&](const std::vector<model::Boundary> &list) {
-    for (const model::Boundary &b : list) {
-      c.prescribed[dofs.dofOfNode(b.node, b.dof - 1)] = b.value;
-    }
-  };
-  addBoundaries(model.boundaries);
-  for (std::size_t s = 0; s <= last; ++s) {
-    const model::Step &step = model.steps[s];
-    addBoundaries(step.boundaries);
-    for (const model::ConcentratedLoad &l : step.concentratedLoads) {
-      c.concentrated[dofs.dofOfNode(l.node, l.dof - 1)] = l.value;
-    }
-    for (const model::PressureLoad &l : step.pressureLoads) {
-      c.pressure[{l.element, l.face}] = l.value;
-    }
-    for (const model::GravityLoad &l : step.gravityLoads) {
-      const Eigen::Vector3d d(l.direction[0], l.direction[1], l.direction[2]);
-      if (!(d.norm() > 0.0)) {
-        throw SolidError(l.where, "*DLOAD, GRAV has a zero direction vector; give the "
-                                  "direction of gravity, e.g.\nEALL, GRAV, 9.81, 0., 0., -1.");
-      }
-      for (int e : l.elements) {
-        c.gravity[e] = {&l, l.magnitude * d.normalized()};
-      }
-    }
-  }
-  return c;
-}
-
-} // namespace
 
 LinearStaticSolver::LinearStaticSolver(const model::Model &model) : _model(model), _dofs(model) {}
 
@@ -111,7 +45,7 @@ StaticSolution LinearStaticSolver::solve(std::size_t step) const
   for (std::size_t i = 0; i < _model.elements.size(); ++i) {
     const model::Element &e = _model.elements[i];
     const LinearElasticMaterial material = LinearElasticMaterial::of(*materials[i]);
-    const Eigen::MatrixXd Ke = ElementStiffness::compute({e.type, e.id}, coordinates(_model, e),
+    const Eigen::MatrixXd Ke = ElementStiffness::compute({e.type, e.id}, elementCoordinates(_model, e),
                                                          material.elasticity());
     const std::vector<int> edofs = _dofs.elementDofs(e);
     for (std::size_t a = 0; a < edofs.size(); ++a) {
@@ -126,7 +60,7 @@ StaticSolution LinearStaticSolver::solve(std::size_t step) const
   triplets = {};
 
   // 2. Load vector.
-  const ActiveConditions active = activeConditions(_model, _dofs, step);
+  const ActiveConditions active = ActiveConditions::of(_model, _dofs, step);
   Eigen::VectorXd f = Eigen::VectorXd::Zero(n);
   for (const auto &[dof, value] : active.concentrated) {
     f(dof) += value;
@@ -139,7 +73,7 @@ StaticSolution LinearStaticSolver::solve(std::size_t step) const
   };
   for (const auto &[key, p] : active.pressure) {
     const model::Element &e = _model.elements[_model.elementIndex.at(key.first)];
-    scatter(e, ElementLoads::pressure({e.type, e.id}, key.second, coordinates(_model, e), p));
+    scatter(e, ElementLoads::pressure({e.type, e.id}, key.second, elementCoordinates(_model, e), p));
   }
   for (const auto &[id, load] : active.gravity) {
     const std::size_t i = _model.elementIndex.at(id);
@@ -151,7 +85,7 @@ StaticSolution LinearStaticSolver::solve(std::size_t step) const
                            " whose *MATERIAL, NAME=" + material.name +
                            " has no *DENSITY; add after *ELASTIC, e.g.\n*DENSITY\n7.85e-9");
     }
-    scatter(e, ElementLoads::bodyForce({e.type, e.id}, coordinates(_model, e),
+    scatter(e, ElementLoads::bodyForce({e.type, e.id}, elementCoordinates(_model, e),
                                        *material.density * load.second));
   }
 

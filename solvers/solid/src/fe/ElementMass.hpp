@@ -1,0 +1,21 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#pragma once
+#include "element/ElementGeometry.hpp"
+
+#include <Eigen/Core>
+
+namespace couplet::solid::fe {
+
+/// The consistent mass matrix M_e = rho sum_q N_q^T N_q det J_q w_q of one solid element,
+/// integrated with the element's own scheme (ReferenceElement::rule(), as ccx does with its
+/// default integration scheme: C3D20R 2x2x2, C3D10 4 points). Dofs node by node in
+/// element order; the 3 x 3 blocks are rho int N_a N_b dV times the identity.
+class ElementMass final {
+public:
+  /// @param density rho > 0 (*DENSITY)
+  /// @throws SolidError (from ElementGeometry) for an inverted or degenerate element.
+  static Eigen::MatrixXd compute(const element::ElementLabel &label,
+                                 const element::NodeCoordinates &X, double density);
+};
+
+} // namespace couplet::solid::fe

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#include "fe/SolidElement.hpp"
+
+#include "element/ReferenceElement.hpp"
+#include "fe/ElementStiffness.hpp"
+#include "util/SolidError.hpp"
+
+namespace couplet::solid::fe {
+namespace {
+
+using StrainMatrix = Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, 60>;
+
+/// B with rows xx, yy, zz, xy, yz, xz (engineering shear) of the variation of the
+/// Green-Lagrange strain: dE = B du, for the deformation gradient F (identity: the
+/// small-strain B_0).
+void strainMatrix(const element::ShapeGradients &G, const Eigen::Matrix3d &F, StrainMatrix &B)
+{
+  const Eigen::Index n = G.rows();
+  B.resize(6, 3 * n);
+  for (Eigen::Index a = 0; a < n; ++a) {
+    const double g0 = G(a, 0), g1 = G(a, 1), g2 = G(a, 2);
+    for (int i = 0; i < 3; ++i) {
+      const Eigen::Index c = 3 * a + i;
+      B(0, c) = F(i, 0) * g0;
+      B(1, c) = F(i, 1) * g1;
+      B(2, c) = F(i, 2) * g2;
+      B(3, c) = F(i, 0) * g1 + F(i, 1) * g0;
+      B(4, c) = F(i, 1) * g2 + F(i, 2) * g1;
+      B(5, c) = F(i, 0) * g2 + F(i, 2) * g0;
+    }
+  }
+}
+
+} // namespace
+
+SolidElement::SolidElement(const element::ElementLabel &label, const element::NodeCoordinates &X,
+                           const Matrix6d &D, Kinematics kinematics)
+    : _label(label), _X(X), _D(D), _kinematics(kinematics)
+{
+  const element::ReferenceElement &ref = element::ReferenceElement::of(label.type);
+  _nodeCount = ref.nodeCount();
+  if (ref.hasIncompatibleModes()) {
+    if (kinematics == Kinematics::TotalLagrangian) {
+      throw SolidError("element " + std::to_string(label.id) +
+                       " is a C3D8I, whose incompatible modes are implemented for small "
+                       "strains only; remove NLGEOM from the *STEP or mesh with C3D20R (or "
+                       "C3D8) elements for geometrically nonlinear analysis");
+    }
+    return; // evaluated through ElementStiffness (condensed modes)
+  }
+  element::PointGeometry g;
+  for (int q = 0; q < ref.rule().size(); ++q) {
+    element::ElementGeometry::evaluate(label, ref.gradients(q), X, ref.rule().point(q), g);
+    _dNdX.push_back(g.dNdX);
+    _dV.push_back(g.detJ * ref.rule().weight(q));
+  }
+}
+
+void SolidElement::evaluate(const ElementVector &ue, ElementVector &fint,
+                            ElementMatrix *tangent) const
+{
+  const int m = dofCount();
+  if (_dNdX.empty()) { // C3D8I, small strain
+    const Eigen::MatrixXd K = ElementStiffness::compute(_label, _X, _D);
+    fint = K * ue;
+    if (tangent != nullptr) {
+      *tangent = K;
+    }
+    return;
+  }
+  fint.setZero(m);
+  if (tangent != nullptr) {
+    tangent->setZero(m, m);
+  }
+  const bool large = _kinematics == Kinematics::TotalLagrangian;
+  const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor, 20, 3>> U(
+      ue.data(), _nodeCount, 3);
+  StrainMatrix B;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, 60> DB;
+  for (std::size_t q = 0; q < _dV.size(); ++q) {
+    const element::ShapeGradients &G = _dNdX[q];
+    const double dV = _dV[q];
+    const Eigen::Matrix3d H = U.transpose() * G; // H(i,J) = du_i/dX_J
+    Eigen::Matrix3d F = Eigen::Matrix3d::Identity();
+    Eigen::Matrix3d E;
+    if (large) {
+      F += H;
+      E = 0.5 * (F.transpose() * F - Eigen::Matrix3d::Identity());
+    } else {
+      E = 0.5 * (H + H.transpose());
+    }
+    Eigen::Matrix<double, 6, 1> e;
+    e << E(0, 0), E(1, 1), E(2, 2), 2.0 * E(0, 1), 2.0 * E(1, 2), 2.0 * E(0, 2);
+    const Eigen::Matrix<double, 6, 1> S = _D * e;
+    strainMatrix(G, F, B);
+    fint.noalias() += dV * (B.transpose() * S);
+    if (tangent == nullptr) {
+      continue;
+    }
+    DB.noalias() = dV * (_D * B);
+    tangent->noalias() += B.transpose() * DB;
+    if (large) {
+      Eigen::Matrix3d Smat;
+      Smat << S(0), S(3), S(5), S(3), S(1), S(4), S(5), S(4), S(2);
+      const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, 20, 3> GS =
+          dV * (G * Smat);
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 20, 20> Kg =
+          GS * G.transpose();
+      for (int a = 0; a < _nodeCount; ++a) {
+        for (int b = 0; b < _nodeCount; ++b) {
+          const double k = Kg(a, b);
+          for (int i = 0; i < 3; ++i) {
+            (*tangent)(3 * a + i, 3 * b + i) += k;
+          }
+        }
+      }
+    }
+  }
+}
+
+} // namespace couplet::solid::fe
