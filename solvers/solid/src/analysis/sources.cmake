@@ -1,0 +1,2 @@
+list(APPEND COUPLET_SOLID_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/StructuralSystem.cpp)
