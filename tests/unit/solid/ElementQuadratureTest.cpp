@@ -89,6 +89,11 @@ INSTANTIATE_TEST_SUITE_P(
         RuleCase{"Quad3", [] { return QuadratureRule::quadrilateral(3); }, CellType::Quad4, 9, 5},
         RuleCase{"Tet1", [] { return QuadratureRule::tetrahedron(1); }, CellType::Tet4, 1, 1},
         RuleCase{"Tet4", [] { return QuadratureRule::tetrahedron(4); }, CellType::Tet4, 4, 2},
+        RuleCase{"Hex4", [] { return QuadratureRule::hexahedron(4); }, CellType::Hex8, 64, 7},
+        RuleCase{"TetCollapsed3", [] { return QuadratureRule::collapsedTetrahedron(3); },
+                 CellType::Tet4, 27, 3},
+        RuleCase{"TetCollapsed4", [] { return QuadratureRule::collapsedTetrahedron(4); },
+                 CellType::Tet4, 64, 5},
         RuleCase{"Tri1", [] { return QuadratureRule::triangle(1); }, CellType::Tri3, 1, 1},
         RuleCase{"Tri3", [] { return QuadratureRule::triangle(3); }, CellType::Tri3, 3, 2}),
     [](const auto &info) { return std::string(info.param.name); });

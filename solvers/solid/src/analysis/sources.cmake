@@ -1,2 +1,4 @@
 list(APPEND COUPLET_SOLID_SOURCES
-  ${CMAKE_CURRENT_LIST_DIR}/StructuralSystem.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/StepRunner.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/StructuralSystem.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/StructureSolver.cpp)

@@ -13,11 +13,15 @@ namespace couplet::solid::element {
 /// Gauss-Legendre products), so that integration-point output can be compared with ccx.
 class QuadratureRule final {
 public:
-  /// n x n x n Gauss-Legendre points on [-1,1]^3, n in 1..3; exact for polynomials of
+  /// n x n x n Gauss-Legendre points on [-1,1]^3, n in 1..4; exact for polynomials of
   /// degree 2n-1 in each coordinate.
   static QuadratureRule hexahedron(int n);
   /// n x n Gauss-Legendre points on [-1,1]^2, n in 1..3.
   static QuadratureRule quadrilateral(int n);
+  /// n^3 points on the unit tetrahedron: Gauss-Legendre in the cube mapped by the Duffy
+  /// collapse, exact for total degree 2n - 3 (n = 4: degree 5, as the 15-point rule ccx
+  /// uses for tetrahedral mass matrices), n in 1..4.
+  static QuadratureRule collapsedTetrahedron(int n);
   /// 1 point (centroid, exact for degree 1) or 4 points (exact for degree 2) on the unit
   /// tetrahedron.
   static QuadratureRule tetrahedron(int points);

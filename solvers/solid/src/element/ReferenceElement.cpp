@@ -27,6 +27,19 @@ QuadratureRule volumeRule(ElementType type)
   return QuadratureRule::hexahedron(2);
 }
 
+QuadratureRule massRuleOf(ElementType type)
+{
+  switch (type) {
+  case ElementType::C3D4:
+  case ElementType::C3D10: return QuadratureRule::collapsedTetrahedron(4);
+  case ElementType::C3D8:
+  case ElementType::C3D8I:
+  case ElementType::C3D20:
+  case ElementType::C3D20R: return QuadratureRule::hexahedron(3);
+  }
+  return QuadratureRule::hexahedron(3);
+}
+
 QuadratureRule faceRuleOf(ElementType type)
 {
   switch (type) {
@@ -79,7 +92,7 @@ CellType faceCell(ElementType type)
 }
 
 ReferenceElement::ReferenceElement(ElementType type)
-    : _type(type), _shape(volumeCell(type)), _rule(volumeRule(type)), _faceShape(faceCell(type)),
+    : _type(type), _shape(volumeCell(type)), _rule(volumeRule(type)), _massRule(massRuleOf(type)), _faceShape(faceCell(type)),
       _faceRule(faceRuleOf(type))
 {
   for (int q = 0; q < _rule.size(); ++q) {

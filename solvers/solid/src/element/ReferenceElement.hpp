@@ -53,6 +53,10 @@ public:
   /// Volume interpolation (Hex8 for C3D8I; its bubble modes are in IncompatibleModes).
   const ShapeFunctions &shape() const { return _shape; }
   const QuadratureRule &rule() const { return _rule; }
+  /// The rule for mass matrices: full integration as ccx uses for implicit dynamics
+  /// (hexahedra 3x3x3, tetrahedra exact to degree 5), since the reduced 2x2x2 rule of
+  /// C3D20R leaves the mass matrix singular.
+  const QuadratureRule &massRule() const { return _massRule; }
   /// N and dN/dxi at integration point q of rule().
   const ShapeValues &values(int q) const { return _values[q]; }
   const ShapeGradients &gradients(int q) const { return _gradients[q]; }
@@ -76,6 +80,7 @@ private:
   ElementType _type;
   ShapeFunctions _shape;
   QuadratureRule _rule;
+  QuadratureRule _massRule;
   std::vector<ShapeValues> _values;
   std::vector<ShapeGradients> _gradients;
   std::vector<ElementFace> _faces;

@@ -11,11 +11,15 @@ Eigen::MatrixXd ElementMass::compute(const element::ElementLabel &label,
   const element::ReferenceElement &ref = element::ReferenceElement::of(label.type);
   const int n = ref.nodeCount();
   Eigen::MatrixXd scalar = Eigen::MatrixXd::Zero(n, n);
+  const element::QuadratureRule &rule = ref.massRule();
   element::PointGeometry g;
-  for (int q = 0; q < ref.rule().size(); ++q) {
-    element::ElementGeometry::evaluate(label, ref.gradients(q), X, ref.rule().point(q), g);
-    const element::ShapeValues &N = ref.values(q);
-    scalar.noalias() += (density * g.detJ * ref.rule().weight(q)) * (N * N.transpose());
+  element::ShapeValues N;
+  element::ShapeGradients dNdxi;
+  for (int q = 0; q < rule.size(); ++q) {
+    ref.shape().values(rule.point(q), N);
+    ref.shape().gradients(rule.point(q), dNdxi);
+    element::ElementGeometry::evaluate(label, dNdxi, X, rule.point(q), g);
+    scalar.noalias() += (density * g.detJ * rule.weight(q)) * (N * N.transpose());
   }
   Eigen::MatrixXd M = Eigen::MatrixXd::Zero(3 * n, 3 * n);
   for (int a = 0; a < n; ++a) {

@@ -7,8 +7,8 @@
 namespace couplet::solid::fe {
 
 /// The consistent mass matrix M_e = rho sum_q N_q^T N_q det J_q w_q of one solid element,
-/// integrated with the element's own scheme (ReferenceElement::rule(), as ccx does with its
-/// default integration scheme: C3D20R 2x2x2, C3D10 4 points). Dofs node by node in
+/// integrated with ReferenceElement::massRule() (full integration, as ccx for implicit
+/// dynamics: hexahedra 3x3x3, tetrahedra exact to degree 5). Dofs node by node in
 /// element order; the 3 x 3 blocks are rho int N_a N_b dV times the identity.
 class ElementMass final {
 public:

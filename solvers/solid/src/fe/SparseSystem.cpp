@@ -70,6 +70,14 @@ void SparseSystem::setZero()
   std::fill(_A.valuePtr(), _A.valuePtr() + _A.nonZeros(), 0.0);
 }
 
+void SparseSystem::scale(double factor)
+{
+  double *v = _A.valuePtr();
+  for (Eigen::Index k = 0; k < _A.nonZeros(); ++k) {
+    v[k] *= factor;
+  }
+}
+
 void SparseSystem::addScaled(const SparseSystem &other, double factor)
 {
   const Eigen::Index nnz = _A.nonZeros();

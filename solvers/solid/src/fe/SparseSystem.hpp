@@ -59,6 +59,8 @@ public:
       }
     }
   }
+  /// this *= factor.
+  void scale(double factor);
   /// this += factor * other (same pattern).
   void addScaled(const SparseSystem &other, double factor);
   /// y = A x over the free dofs (the full symmetric matrix).
