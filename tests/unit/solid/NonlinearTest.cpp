@@ -29,6 +29,8 @@ using model::ElementType;
 using testing::BoxMesh;
 using testing::Lattice;
 
+using ElementMatrixFull = fe::ElementMatrix;
+
 model::Model build(const std::string &deck)
 {
   return model::ModelBuilder::build(inp::InpReader::readString(deck, "test.inp"));
@@ -67,6 +69,7 @@ TEST_P(TangentTest, ConsistentWithFiniteDifferences)
   fe::ElementVector f, fp, fm;
   fe::ElementMatrix K, unused;
   element.evaluate(u, f, &K);
+  K = ElementMatrixFull(K.selfadjointView<Eigen::Lower>());
   const double h = 1e-6;
   double worst = 0.0;
   for (int j = 0; j < m; ++j) {
@@ -79,7 +82,6 @@ TEST_P(TangentTest, ConsistentWithFiniteDifferences)
     worst = std::max(worst, (column - K.col(j)).cwiseAbs().maxCoeff());
   }
   EXPECT_LT(worst, 1e-6 * K.cwiseAbs().maxCoeff()) << model::elementTypeName(GetParam());
-  EXPECT_LT((K - K.transpose()).cwiseAbs().maxCoeff(), 1e-9 * K.cwiseAbs().maxCoeff());
 }
 
 TEST_P(TangentTest, RigidRotationIsStressFree)

@@ -5,6 +5,10 @@
 #include "fe/ElementStiffness.hpp"
 #include "util/SolidError.hpp"
 
+#include <Eigen/Cholesky>
+
+#include <cmath>
+
 namespace couplet::solid::fe {
 namespace {
 
@@ -37,6 +41,7 @@ SolidElement::SolidElement(const element::ElementLabel &label, const element::No
                            const Matrix6d &D, Kinematics kinematics)
     : _label(label), _X(X), _D(D), _kinematics(kinematics)
 {
+  _LT = D.llt().matrixU(); // D = L L^T (D is positive definite for -1 < nu < 1/2)
   const element::ReferenceElement &ref = element::ReferenceElement::of(label.type);
   _nodeCount = ref.nodeCount();
   if (ref.hasIncompatibleModes()) {
@@ -76,7 +81,7 @@ void SolidElement::evaluate(const ElementVector &ue, ElementVector &fint,
   const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor, 20, 3>> U(
       ue.data(), _nodeCount, 3);
   StrainMatrix B;
-  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, 60> DB;
+  Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, 60> LB;
   for (std::size_t q = 0; q < _dV.size(); ++q) {
     const element::ShapeGradients &G = _dNdX[q];
     const double dV = _dV[q];
@@ -97,8 +102,10 @@ void SolidElement::evaluate(const ElementVector &ue, ElementVector &fint,
     if (tangent == nullptr) {
       continue;
     }
-    DB.noalias() = dV * (_D * B);
-    tangent->noalias() += B.transpose() * DB;
+    // B^T D B dV = (L^T B)^T (L^T B) dV with D = L L^T: a symmetric rank-6 update of the
+    // lower triangle only.
+    LB.noalias() = std::sqrt(dV) * (_LT * B);
+    tangent->selfadjointView<Eigen::Lower>().rankUpdate(LB.transpose());
     if (large) {
       Eigen::Matrix3d Smat;
       Smat << S(0), S(3), S(5), S(3), S(1), S(4), S(5), S(4), S(2);
@@ -106,8 +113,8 @@ void SolidElement::evaluate(const ElementVector &ue, ElementVector &fint,
           dV * (G * Smat);
       const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 20, 20> Kg =
           GS * G.transpose();
-      for (int a = 0; a < _nodeCount; ++a) {
-        for (int b = 0; b < _nodeCount; ++b) {
+      for (int b = 0; b < _nodeCount; ++b) {
+        for (int a = b; a < _nodeCount; ++a) {
           const double k = Kg(a, b);
           for (int i = 0; i < 3; ++i) {
             (*tangent)(3 * a + i, 3 * b + i) += k;

@@ -40,13 +40,15 @@ public:
 
   /// @param ue element displacements (dofCount())
   /// @param fint internal force (resized to dofCount())
-  /// @param tangent when not null, the tangent stiffness (dofCount() square)
+  /// @param tangent when not null, the tangent stiffness (dofCount() square; symmetric,
+  ///        only its lower triangle is filled: read it through selfadjointView<Lower>())
   void evaluate(const ElementVector &ue, ElementVector &fint, ElementMatrix *tangent) const;
 
 private:
   element::ElementLabel _label;
   element::NodeCoordinates _X;
   Matrix6d _D;
+  Matrix6d _LT; ///< L^T of the Cholesky factor D = L L^T
   Kinematics _kinematics;
   int _nodeCount = 0;
   std::vector<element::ShapeGradients> _dNdX; ///< per integration point

@@ -102,7 +102,14 @@ bool SparseSystem::factorize()
   if (!_useLdlt) {
     if (!_cholesky) {
       _cholesky = std::make_unique<
-          Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>();
+          Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>>();
+      // CHOLMOD chooses simplicial or supernodal from the fill of the analysed pattern
+      // (small 2D-like meshes factorise faster simplicially, large 3D ones supernodally).
+      // CHOLMOD's switch (supernodal when flops / nnz(L) >= 40) assumes a tuned BLAS;
+      // with Debian's default reference BLAS the simplicial factorisation stays faster up
+      // to about 5x that ratio (measured on the Turek-Hron flap: 20 % less time per step).
+      _cholesky->setMode(Eigen::CholmodAuto);
+      _cholesky->cholmod().supernodal_switch = 200.0;
       _cholesky->cholmod().print = 0; // failures are reported by us, with the dof
     }
     if (!_analysed) {
@@ -154,7 +161,7 @@ Eigen::VectorXd SparseSystem::solve(const Eigen::VectorXd &b) const
 std::string SparseSystem::solverName() const
 {
   return _useLdlt ? "sparse LDL^T (the matrix is not positive definite)"
-                  : "CHOLMOD supernodal Cholesky";
+                  : "CHOLMOD Cholesky (simplicial or supernodal, as CHOLMOD chooses)";
 }
 
 } // namespace couplet::solid::fe

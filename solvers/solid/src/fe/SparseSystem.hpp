@@ -4,6 +4,7 @@
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -16,7 +17,8 @@ namespace couplet::solid::fe {
 /// connectivity; assembly adds element matrices in place, so every Newton iteration and
 /// time increment reuses the same storage, and the symbolic factorisation (fill-reducing
 /// ordering, supernodes) is computed once, on the first factorize(). The numeric
-/// factorisation is SuiteSparse CHOLMOD's supernodal Cholesky; a matrix that is not
+/// factorisation is SuiteSparse CHOLMOD's Cholesky (supernodal or simplicial, as CHOLMOD
+/// chooses from the fill); a matrix that is not
 /// positive definite (e.g. past a buckling load) falls back to a sparse LDL^T, whose
 /// symbolic analysis is likewise kept.
 class SparseSystem final {
@@ -39,8 +41,9 @@ public:
   int freeIndex(int dof) const { return _freeIndex[static_cast<std::size_t>(dof)]; }
 
   void setZero();
-  /// Adds the lower triangle of @p Ke (dofs @p dofs, the element's global dofs) scaled by
-  /// @p factor; prescribed dofs are skipped.
+  /// Adds the symmetric element matrix @p Ke, of which only the lower triangle is read
+  /// (dofs @p dofs, the element's global dofs), scaled by @p factor; prescribed dofs are
+  /// skipped.
   template <typename Matrix>
   void add(const std::vector<int> &dofs, const Matrix &Ke, double factor = 1.0)
   {
@@ -53,8 +56,9 @@ public:
       for (std::size_t a = 0; a < m; ++a) {
         const int row = freeIndex(dofs[a]);
         if (row >= col) {
-          *position(row, col) += factor * Ke(static_cast<Eigen::Index>(a),
-                                             static_cast<Eigen::Index>(b));
+          const auto i = static_cast<Eigen::Index>(std::max(a, b));
+          const auto j = static_cast<Eigen::Index>(std::min(a, b));
+          *position(row, col) += factor * Ke(i, j);
         }
       }
     }
@@ -71,7 +75,7 @@ public:
   bool factorize();
   /// @pre factorize() returned true. Solves A x = b over the free dofs.
   Eigen::VectorXd solve(const Eigen::VectorXd &b) const;
-  /// "CHOLMOD supernodal Cholesky" or "sparse LDL^T (matrix not positive definite)".
+  /// "CHOLMOD Cholesky ..." or "sparse LDL^T (the matrix is not positive definite)".
   std::string solverName() const;
   /// The global dof at which the last failed factorisation broke down (-1 if unknown).
   int breakdownDof() const { return _breakdownDof; }
@@ -84,7 +88,7 @@ private:
   std::vector<int> _freeDofs;
   std::vector<int> _freeIndex;
   Eigen::SparseMatrix<double> _A; ///< lower triangle
-  std::unique_ptr<Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower>>
+  std::unique_ptr<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>>
       _cholesky;
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>> _ldlt;
   bool _analysed = false;
