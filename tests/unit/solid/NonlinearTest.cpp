@@ -156,22 +156,30 @@ TEST(NonlinearStatic, UniaxialBarMatchesClosedForm)
   step << "*STEP, NLGEOM\n*STATIC\n0.25, 1.\n*BOUNDARY\nEND, 1, 1, " << stretch
        << "\n*END STEP\n";
   const model::Model model = build(barDeck(mesh, step.str()));
-  StructureSolver solver(model, 0, nullptr, nullptr);
-  int increments = 0;
-  StepRunner::run(solver, nullptr, [&](const StructureSolver &, bool) { ++increments; });
-  EXPECT_EQ(increments, 4);
   const double lambda = 1.0 + stretch / 2.0;
   const double expected = 0.25 * lambda * 1000.0 * 0.5 * (lambda * lambda - 1.0);
-  const Eigen::VectorXd rf = solver.reactions();
-  double total = 0.0;
-  for (int n : model.nodeSets.at("END").nodes) {
-    total += rf(solver.system().dofs().dofOfNode(n, 0));
-  }
-  EXPECT_NEAR(total, expected, 1e-8 * expected);
-  EXPECT_LE(solver.lastIterations(), 6);
-  // Away from the loaded end, the displacement is linear in x.
-  for (const auto &node : model.nodes) {
-    EXPECT_NEAR(solver.displacement(node.id)(0), stretch * node.x[0] / 2.0, 1e-10);
+  // Default tolerances (residual 1e-6 of the force scale), then tight ones.
+  NewtonSettings tight;
+  tight.residualTolerance = 1e-11;
+  tight.correctionTolerance = 1e-8;
+  for (const auto &[settings, tolerance] :
+       {std::pair{NewtonSettings{}, 1e-6}, std::pair{tight, 1e-10}}) {
+    StructureSolver solver(model, 0, nullptr, nullptr, settings);
+    int increments = 0;
+    StepRunner::run(solver, nullptr, [&](const StructureSolver &, bool) { ++increments; });
+    EXPECT_EQ(increments, 4);
+    const Eigen::VectorXd rf = solver.reactions();
+    double total = 0.0;
+    for (int n : model.nodeSets.at("END").nodes) {
+      total += rf(solver.system().dofs().dofOfNode(n, 0));
+    }
+    EXPECT_NEAR(total, expected, tolerance * expected);
+    EXPECT_LE(solver.lastIterations(), 7);
+    // The displacement is linear in x.
+    for (const auto &node : model.nodes) {
+      EXPECT_NEAR(solver.displacement(node.id)(0), stretch * node.x[0] / 2.0,
+                  tolerance * stretch);
+    }
   }
 }
 

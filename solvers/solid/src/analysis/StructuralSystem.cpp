@@ -62,7 +62,7 @@ void StructuralSystem::internalForce(const Eigen::VectorXd &u, Eigen::VectorXd &
       fint(dofs[static_cast<std::size_t>(a)]) += fe(a);
     }
     if (tangent != nullptr) {
-      tangent->add(dofs, Ke);
+      tangent->addElement(i, Ke);
     }
   }
 }

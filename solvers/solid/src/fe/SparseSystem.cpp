@@ -8,7 +8,7 @@ namespace couplet::solid::fe {
 
 SparseSystem::SparseSystem(int dofCount, const std::vector<bool> &free,
                            const std::vector<std::vector<int>> &elementDofs)
-    : _freeIndex(static_cast<std::size_t>(dofCount), -1)
+    : _elementDofs(elementDofs), _freeIndex(static_cast<std::size_t>(dofCount), -1)
 {
   for (int d = 0; d < dofCount; ++d) {
     if (free[static_cast<std::size_t>(d)]) {
@@ -52,6 +52,26 @@ SparseSystem::SparseSystem(int dofCount, const std::vector<bool> &free,
   }
   _A.finalize();
   _A.makeCompressed();
+
+  std::size_t scatterSize = 0;
+  for (const std::vector<int> &dofs : elementDofs) {
+    scatterSize += dofs.size() * dofs.size();
+  }
+  if (scatterSize * sizeof(int) <= (std::size_t(256) << 20)) {
+    _scatter.reserve(scatterSize);
+    for (const std::vector<int> &dofs : elementDofs) {
+      _scatterStart.push_back(_scatter.size());
+      for (int b : dofs) {
+        const int col = _freeIndex[static_cast<std::size_t>(b)];
+        for (int a : dofs) {
+          const int row = _freeIndex[static_cast<std::size_t>(a)];
+          _scatter.push_back(col >= 0 && row >= col
+                                 ? static_cast<int>(position(row, col) - _A.valuePtr())
+                                 : -1);
+        }
+      }
+    }
+  }
 }
 
 SparseSystem::~SparseSystem() = default;

@@ -63,6 +63,28 @@ public:
       }
     }
   }
+  /// add() for element @p element of the elementDofs given to the constructor, through
+  /// value positions precomputed for every element (when they fit in 256 MB; otherwise
+  /// each entry is searched in its column).
+  template <typename Matrix> void addElement(std::size_t element, const Matrix &Ke)
+  {
+    if (_scatter.empty()) {
+      add(_elementDofs[element], Ke);
+      return;
+    }
+    const std::size_t m = _elementDofs[element].size();
+    const int *pos = _scatter.data() + _scatterStart[element];
+    double *values = _A.valuePtr();
+    for (std::size_t b = 0; b < m; ++b) {
+      for (std::size_t a = 0; a < m; ++a, ++pos) {
+        if (*pos >= 0) {
+          const auto i = static_cast<Eigen::Index>(std::max(a, b));
+          const auto j = static_cast<Eigen::Index>(std::min(a, b));
+          values[*pos] += Ke(i, j);
+        }
+      }
+    }
+  }
   /// this *= factor.
   void scale(double factor);
   /// this += factor * other (same pattern).
@@ -85,6 +107,9 @@ public:
 private:
   double *position(int row, int col);
 
+  std::vector<std::vector<int>> _elementDofs;
+  std::vector<int> _scatter;              ///< per element, m x m value positions (-1: skip)
+  std::vector<std::size_t> _scatterStart; ///< offset of each element in _scatter
   std::vector<int> _freeDofs;
   std::vector<int> _freeIndex;
   Eigen::SparseMatrix<double> _A; ///< lower triangle
