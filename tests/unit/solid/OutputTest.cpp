@@ -21,7 +21,6 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -221,7 +220,7 @@ TEST(PvdSeries, RewrittenAfterEachFrame)
     EXPECT_EQ(text.substr(text.size() - 11), "</VTKFile>\n");
     EXPECT_FALSE(fs::exists(dir / "job.pvd.tmp"));
   }
-  EXPECT_NE(readFile(dir / "job.pvd").find("timestep=\"0.30000000000000004\""), std::string::npos);
+  EXPECT_NE(readFile(dir / "job.pvd").find("timestep=\"0.3\""), std::string::npos);
 }
 
 // 5. VTU read back in both formats.
@@ -250,16 +249,20 @@ std::vector<unsigned char> fromBase64(const std::string &s)
 std::vector<double> dataArray(const std::string &text, const std::string &name, int bytes,
                               bool isInteger)
 {
-  const std::regex element("<DataArray type=\"[A-Za-z0-9]+\" Name=\"" + name +
-                           "\"[^>]*format=\"(ascii|appended)\"( offset=\"([0-9]+)\")?/?>");
-  std::smatch m;
-  if (!std::regex_search(text, m, element)) {
+  // The element <DataArray ... Name="name" ...> (no std::regex: GCC 12 warns inside it).
+  const std::size_t named = text.find("Name=\"" + name + "\"");
+  if (named == std::string::npos) {
     ADD_FAILURE() << "no DataArray " << name;
     return {};
   }
+  const std::size_t open = text.rfind("<DataArray", named);
+  const std::size_t close = text.find('>', named);
+  const std::string tag = text.substr(open, close + 1 - open);
+  const bool ascii = tag.find("format=\"ascii\"") != std::string::npos;
+  const std::size_t offsetAt = tag.find("offset=\"");
   std::vector<double> values;
-  if (m[1] == "ascii") {
-    const std::size_t begin = static_cast<std::size_t>(m.position(0) + m.length(0));
+  if (ascii) {
+    const std::size_t begin = close + 1;
     std::istringstream in(text.substr(begin, text.find("</DataArray>", begin) - begin));
     for (double v; in >> v;) {
       values.push_back(v);
@@ -267,7 +270,8 @@ std::vector<double> dataArray(const std::string &text, const std::string &name, 
     return values;
   }
   const std::size_t data = text.find('_', text.find("<AppendedData")) + 1;
-  const std::size_t start = data + std::stoul(m[3]);
+  EXPECT_NE(offsetAt, std::string::npos) << tag;
+  const std::size_t start = data + std::stoul(tag.substr(offsetAt + 8));
   // The block ends where the next one begins: its length is in its own header.
   const std::vector<unsigned char> head = fromBase64(text.substr(start, 8));
   std::uint32_t size = 0;
@@ -394,7 +398,7 @@ TEST(OutputManager, DynamicStepHonoursFrequencyAndTheLastIncrement)
   EXPECT_TRUE(fs::exists(dir / "job.1.5.vtu"));
   const std::string pvd = readFile(dir / "job.pvd");
   EXPECT_EQ(count(pvd, "<DataSet "), 2);
-  EXPECT_NE(pvd.find("timestep=\"0.30000000000000004\" group=\"\" part=\"0\" file=\"job.1.3.vtu\""),
+  EXPECT_NE(pvd.find("timestep=\"0.3\" group=\"\" part=\"0\" file=\"job.1.3.vtu\""),
             std::string::npos);
   EXPECT_NE(log.str().find("  writing " + (dir / "job.TOP.csv") + "\n"), std::string::npos);
   EXPECT_EQ(count(log.str(), "writing " + (dir / "job.pvd")), 1);

@@ -184,7 +184,7 @@ void OutputManager::printNodes(const model::OutputRequest &request, double time,
 
 void OutputManager::writeVtu(const std::string &path, const FileContent &content,
                              const Eigen::VectorXd &u, const Eigen::VectorXd *v,
-                             const Eigen::VectorXd *rf)
+                             const Eigen::VectorXd *rf, bool nonlinear)
 {
   std::vector<PointArray> arrays{{"U", 3, u.data(), {}}};
   auto add = [&](bool wanted, const char *name, const Eigen::VectorXd *values) {
@@ -201,7 +201,7 @@ void OutputManager::writeVtu(const std::string &path, const FileContent &content
   add(content.reaction, "RF", rf);
   NodalStress fields;
   if (content.stress || content.strain) {
-    fields = NodalStress::compute(_model, u, _model.steps[*_step].nlgeom);
+    fields = NodalStress::compute(_model, u, nonlinear);
     if (content.stress) {
       arrays.push_back({"S", 6, fields.stress.data(), tensorComponents});
       arrays.push_back({"Mises", 1, fields.mises.data(), {}});
@@ -253,7 +253,7 @@ void OutputManager::write(const ResultFrame &frame, bool lastIncrementOfStep)
                                 ? std::string()
                                 : "." + std::to_string(frame.increment)) +
                            ".vtu";
-  writeVtu(path, file, *frame.displacement, frame.velocity, frame.reaction);
+  writeVtu(path, file, *frame.displacement, frame.velocity, frame.reaction, step.nlgeom);
   const bool first = _series.entries().empty();
   _series.add(frame.time, baseName(path));
   if (first) {
@@ -308,7 +308,7 @@ void OutputManager::writeModes(const std::vector<ModeShape> &modes, double time)
     }
     if (file.any) {
       const std::string path = prefix + ".mode" + std::to_string(mode.number) + ".vtu";
-      writeVtu(path, file, *mode.shape, nullptr, mode.reaction);
+      writeVtu(path, file, *mode.shape, nullptr, mode.reaction, false); // modes: small strain
       auto it = _modeSeries.find(*_step);
       if (it == _modeSeries.end()) {
         it = _modeSeries.emplace(*_step, PvdSeries(prefix + ".modes.pvd")).first;

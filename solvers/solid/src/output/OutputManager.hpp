@@ -102,7 +102,7 @@ private:
   void printNodes(const model::OutputRequest &request, double time, const Eigen::VectorXd &u,
                   const Eigen::VectorXd *v, const Eigen::VectorXd *rf, bool csv);
   void writeVtu(const std::string &path, const FileContent &content, const Eigen::VectorXd &u,
-                const Eigen::VectorXd *v, const Eigen::VectorXd *rf);
+                const Eigen::VectorXd *v, const Eigen::VectorXd *rf, bool nonlinear);
   NodeCsvWriter &csv(const model::OutputRequest &request, NodalVariable variable);
   DatWriter &dat();
   void announce(const std::string &path) const;
