@@ -1,17 +1,13 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include "analysis/FrequencyAnalysis.hpp"
 
-#include "analysis/MassOperator.hpp"
-#include "analysis/ShiftInvertOperator.hpp"
+#include "analysis/ShiftInvertLanczos.hpp"
 #include "util/SolidError.hpp"
-
-#include <Spectra/SymGEigsShiftSolver.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <numeric>
 #include <ostream>
 #include <sstream>
 #include <string>
@@ -20,10 +16,8 @@ namespace couplet::solid::analysis {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kTolerance = 1.0e-10; // Spectra's relative tolerance on the Ritz values
-constexpr int kMaxRestarts = 1000;     // as ccx (mxiter = 1000)
-/// The largest relative residual ||K phi - lambda M phi|| / (||K phi|| + |lambda| ||M phi||)
-/// accepted after convergence; a larger one means the factorisation was too inaccurate.
+/// The largest relative residual (see normalise) accepted after convergence; a larger one
+/// means that the factorisation was too inaccurate.
 constexpr double kMaxResidual = 1.0e-6;
 
 std::string number(double value)
@@ -82,101 +76,9 @@ std::vector<bool> freeDofs(const StructuralSystem &system, const fe::ActiveCondi
   return free;
 }
 
-/// min_i K_ii / M_ii over the dofs with both positive: an upper bound of the lowest
-/// eigenvalue (Rayleigh quotient of a unit vector) on the scale of the mesh.
-double diagonalScale(const fe::SparseSystem &K, const fe::SparseSystem &M)
-{
-  const Eigen::VectorXd k = K.matrix().diagonal();
-  const Eigen::VectorXd m = M.matrix().diagonal();
-  double scale = std::numeric_limits<double>::infinity();
-  for (Eigen::Index i = 0; i < k.size(); ++i) {
-    if (k(i) > 0.0 && m(i) > 0.0) {
-      scale = std::min(scale, k(i) / m(i));
-    }
-  }
-  return std::isfinite(scale) ? scale : 1.0;
-}
-
-/// K - sigma M factorised, with sigma = 0 when K is positive definite (see the header).
-struct ShiftedMatrix {
-  std::unique_ptr<fe::SparseSystem> matrix;
-  double sigma = 0.0;
-};
-
-ShiftedMatrix factoriseShifted(const StructuralSystem &system, const std::vector<bool> &free,
-                               const fe::SparseSystem &K, const fe::SparseSystem &M,
-                               const model::Step &step)
-{
-  ShiftedMatrix shifted{system.makeMatrix(free), 0.0};
-  shifted.matrix->addScaled(K, 1.0);
-  // SparseSystem documents this name for a successful Cholesky (positive definite).
-  if (shifted.matrix->factorize() &&
-      shifted.matrix->solverName() == "CHOLMOD supernodal Cholesky") {
-    return shifted;
-  }
-  // Singular or indefinite K: shift below zero. A fresh matrix, since SparseSystem keeps
-  // to LDL^T once Cholesky has failed.
-  shifted = ShiftedMatrix{system.makeMatrix(free), -1.0e-6 * diagonalScale(K, M)};
-  shifted.matrix->addScaled(K, 1.0);
-  shifted.matrix->addScaled(M, -shifted.sigma);
-  if (!shifted.matrix->factorize()) {
-    const int dof = shifted.matrix->breakdownDof();
-    throw SolidError(step.where,
-                     "*FREQUENCY: K - sigma M with sigma = " + number(shifted.sigma) +
-                         " is singular" +
-                         (dof >= 0 ? " at " + system.dofs().describe(dof) : std::string()) +
-                         "; check the *DENSITY and *ELASTIC constants of the materials");
-  }
-  return shifted;
-}
-
-/// Eigenvalues (ascending) and M-orthonormal eigenvectors over the free dofs.
-struct Eigenpairs {
-  Eigen::VectorXd values;
-  Eigen::MatrixXd vectors;
-  Eigen::Index restarts = 0;
-  Eigen::Index solves = 0;
-};
-
-Eigenpairs lanczos(const ShiftedMatrix &shifted, const fe::SparseSystem &M, int modes,
-                   const model::Step &step)
-{
-  const Eigen::Index n = M.size();
-  const Eigen::Index nev = modes;
-  const Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * nev + 1, 20));
-  ShiftInvertOperator op(*shifted.matrix, shifted.sigma);
-  MassOperator bop(M);
-  Spectra::SymGEigsShiftSolver<ShiftInvertOperator, MassOperator, Spectra::GEigsMode::ShiftInvert>
-      solver(op, bop, nev, ncv, shifted.sigma);
-  solver.init();
-  const Eigen::Index converged = solver.compute(Spectra::SortRule::LargestMagn, kMaxRestarts,
-                                                kTolerance, Spectra::SortRule::SmallestAlge);
-  if (solver.info() != Spectra::CompInfo::Successful || converged < nev) {
-    throw SolidError(step.where,
-                     "*FREQUENCY: the shift-invert Lanczos iteration (Spectra) converged for " +
-                         std::to_string(converged) + " of " + std::to_string(modes) +
-                         " modes after " + std::to_string(kMaxRestarts) +
-                         " restarts; ask for fewer modes, e.g.\n" +
-                         frequencyLine(std::max(1, static_cast<int>(converged)), step.frequency));
-  }
-  Eigenpairs pairs{solver.eigenvalues(), solver.eigenvectors(), solver.num_iterations(),
-                   solver.num_operations()};
-  // Ascending, whatever order Spectra left them in.
-  std::vector<Eigen::Index> order(static_cast<std::size_t>(pairs.values.size()));
-  std::iota(order.begin(), order.end(), 0);
-  std::stable_sort(order.begin(), order.end(),
-                   [&](Eigen::Index a, Eigen::Index b) { return pairs.values(a) < pairs.values(b); });
-  Eigenpairs sorted{Eigen::VectorXd(pairs.values.size()),
-                    Eigen::MatrixXd(pairs.vectors.rows(), pairs.vectors.cols()), pairs.restarts,
-                    pairs.solves};
-  for (std::size_t i = 0; i < order.size(); ++i) {
-    sorted.values(static_cast<Eigen::Index>(i)) = pairs.values(order[i]);
-    sorted.vectors.col(static_cast<Eigen::Index>(i)) = pairs.vectors.col(order[i]);
-  }
-  return sorted;
-}
-
-/// Mass-normalises @p phi with a fixed sign and returns the relative residual.
+/// Mass-normalises @p phi with a fixed sign and returns its relative residual
+/// ||K phi - lambda M phi|| / ((max K_ii + |lambda| max M_ii) ||phi||): a backward error,
+/// meaningful also for lambda ~ 0 (rigid-body modes), where K phi is round-off only.
 double normalise(Eigen::Ref<Eigen::VectorXd> phi, double lambda, const fe::SparseSystem &K,
                  const fe::SparseSystem &M)
 {
@@ -187,9 +89,10 @@ double normalise(Eigen::Ref<Eigen::VectorXd> phi, double lambda, const fe::Spars
   const double factor = (phi(largest) < 0.0 ? -1.0 : 1.0) / norm;
   phi *= factor;
   Mphi *= factor;
-  const Eigen::VectorXd Kphi = K.multiply(phi);
-  const double scale = Kphi.norm() + std::abs(lambda) * Mphi.norm();
-  return scale > 0.0 ? (Kphi - lambda * Mphi).norm() / scale : 0.0;
+  const double scale = (K.matrix().diagonal().cwiseAbs().maxCoeff() +
+                        std::abs(lambda) * M.matrix().diagonal().maxCoeff()) *
+                       phi.norm();
+  return scale > 0.0 ? (K.multiply(phi) - lambda * Mphi).norm() / scale : 0.0;
 }
 
 } // namespace
@@ -219,11 +122,18 @@ FrequencyResult FrequencyAnalysis::run(const StructuralSystem &system, const mod
   std::unique_ptr<fe::SparseSystem> M = system.makeMatrix(free);
   system.assembleMass(*M); // throws for a material without *DENSITY
 
-  const ShiftedMatrix shifted = factoriseShifted(system, free, *K, *M, step);
-  Eigenpairs pairs = lanczos(shifted, *M, request.modes, step);
+  Eigenpairs pairs = ShiftInvertLanczos::lowest(system, free, *K, *M, request.modes, step.where);
+  if (pairs.converged < request.modes) {
+    throw SolidError(step.where,
+                     "*FREQUENCY: the shift-invert Lanczos iteration (Spectra) converged for " +
+                         std::to_string(pairs.converged) + " of " + std::to_string(request.modes) +
+                         " modes after " + std::to_string(pairs.restarts) +
+                         " restarts; ask for fewer modes, e.g.\n" +
+                         frequencyLine(std::max(1, static_cast<int>(pairs.converged)), request));
+  }
 
   FrequencyResult result;
-  result.shift = shifted.sigma;
+  result.shift = pairs.sigma;
   const double lowest = request.lower ? std::pow(2.0 * kPi * *request.lower, 2)
                                      : -std::numeric_limits<double>::infinity();
   const double highest = request.upper ? std::pow(2.0 * kPi * *request.upper, 2)
@@ -273,12 +183,24 @@ FrequencyResult FrequencyAnalysis::run(const StructuralSystem &system, const mod
     std::ostringstream s;
     s.precision(7);
     s << "  frequency: " << request.modes << " modes of " << n << " free dofs, shift "
-      << shifted.sigma << " (" << shifted.matrix->solverName() << "), Lanczos converged after "
+      << pairs.sigma;
+    if (pairs.regularisation > 0.0) {
+      s << " + " << pairs.regularisation << " diag(K)";
+    }
+    s << " (" << pairs.factorisation << "), Lanczos converged after "
       << pairs.restarts << " restarts, " << pairs.solves << " solves, largest residual "
       << worstResidual << "\n";
     for (std::size_t m = 0; m < result.eigenvalues.size(); ++m) {
       s << "  mode " << result.modeNumbers[m] << ": " << result.frequenciesHz[m]
         << " cycles/time (eigenvalue " << result.eigenvalues[m] << ")\n";
+    }
+    const auto zero = std::count_if(result.eigenvalues.begin(), result.eigenvalues.end(),
+                                    [&](double lambda) { return std::abs(lambda) < pairs.roundOff; });
+    if (zero > 0) {
+      s << "  note: " << zero
+        << " mode(s) with frequency ~0: the stiffness is singular, by rigid-body motion (add "
+           "*BOUNDARY conditions) or by zero-energy modes (C3D20R with one element through "
+           "a thickness: use two, or C3D20)\n";
     }
     if (result.eigenvalues.size() < static_cast<std::size_t>(request.modes)) {
       s << "  note: " << request.modes - static_cast<int>(result.eigenvalues.size())

@@ -51,8 +51,10 @@ struct FrequencyResult {
 /// singular: an unsupported, free-floating structure, whose rigid-body modes come out
 /// with lambda ~ 0; or indefinite: a buckled prestressed state) sigma = -s with s = 1e-6
 /// min_i K_ii / M_ii, which makes K - sigma M positive definite for any positive
-/// semi-definite K. (ccx factorises K - 1 M with an LDL^T and gets the modes closest to
-/// lambda = 1, the same modes in practice.)
+/// semi-definite K with a positive definite M; where a deformation has neither stiffness
+/// nor mass (C3D20R zero-energy modes with a 2x2x2 mass), 1e-12 diag(K) is added as well,
+/// which gives such modes an infinite eigenvalue. (ccx factorises K - 1 M with an LDL^T
+/// and gets the modes closest to lambda = 1, the same modes in practice.)
 ///
 /// Reference state: ccx's *FREQUENCY uses the linear stiffness of the undeformed
 /// structure, even after an NLGEOM step (frequencys.f resets the carried-over NLGEOM flag
