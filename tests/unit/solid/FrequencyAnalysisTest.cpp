@@ -44,7 +44,8 @@ struct Modal {
 std::string material(double nu, bool density = true)
 {
   std::ostringstream s;
-  s << "*MATERIAL, NAME=STEEL\n*ELASTIC\n" << kE << ", " << nu << "\n"
+  s << "*MATERIAL, NAME=STEEL\n*ELASTIC\n"
+    << kE << ", " << nu << "\n"
     << (density ? "*DENSITY\n7850.\n" : "") << "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n";
   return s.str();
 }
@@ -115,9 +116,10 @@ TEST(FrequencyAnalysis, CantileverBendingMatchesBeamTheory)
   const std::string deck =
       mesh.deck() + material(nu) + "*BOUNDARY\n" +
       boundaryLines(mesh.nodesWhere([](const Lattice &X) { return X[0] == 0; }), 1, 1) +
-      boundaryLines(mesh.nodesWhere([&](const Lattice &X) { return X[0] == 0 && X[1] == cells[1]; }),
-                    2, 2) +
-      boundaryLines({mesh.nodeId({0, cells[1], cells[2]})}, 3, 3) + "*STEP\n*FREQUENCY\n6\n*END STEP\n";
+      boundaryLines(
+          mesh.nodesWhere([&](const Lattice &X) { return X[0] == 0 && X[1] == cells[1]; }), 2, 2) +
+      boundaryLines({mesh.nodeId({0, cells[1], cells[2]})}, 3, 3) +
+      "*STEP\n*FREQUENCY\n6\n*END STEP\n";
   const Modal m = run(deck);
   ASSERT_EQ(m.result.frequenciesHz.size(), 6u);
 
@@ -160,7 +162,10 @@ std::string barDeck(const BoxMesh &mesh, const std::string &frequencyLine, doubl
          "*STEP\n*FREQUENCY\n" + frequencyLine + "\n*END STEP\n";
 }
 
-double barFrequency(int n, double L) { return (2.0 * n - 1.0) / (4.0 * L) * std::sqrt(kE / kRho); }
+double barFrequency(int n, double L)
+{
+  return (2.0 * n - 1.0) / (4.0 * L) * std::sqrt(kE / kRho);
+}
 
 class AxialBarTest : public ::testing::TestWithParam<BarCase> {};
 
@@ -177,13 +182,12 @@ TEST_P(AxialBarTest, ModesMatchTheClosedForm)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Elements, AxialBarTest,
-    ::testing::Values(BarCase{ElementType::C3D8, {20, 1, 1}, 1e-2},
-                      BarCase{ElementType::C3D20, {10, 1, 1}, 1e-3},
-                      BarCase{ElementType::C3D20R, {10, 2, 2}, 1e-3},
-                      BarCase{ElementType::C3D10, {10, 1, 1}, 1e-3}),
-    [](const auto &info) { return model::elementTypeName(info.param.type); });
+INSTANTIATE_TEST_SUITE_P(Elements, AxialBarTest,
+                         ::testing::Values(BarCase{ElementType::C3D8, {20, 1, 1}, 1e-2},
+                                           BarCase{ElementType::C3D20, {10, 1, 1}, 1e-3},
+                                           BarCase{ElementType::C3D20R, {10, 2, 2}, 1e-3},
+                                           BarCase{ElementType::C3D10, {10, 1, 1}, 1e-3}),
+                         [](const auto &info) { return model::elementTypeName(info.param.type); });
 
 // One C3D8 bar element (length L, 4 free u_x dofs at x = L): the uniform mode has the
 // exact discrete eigenvalue (E A / L) / (rho A L / 3) = 3 E / (rho L^2).
@@ -236,9 +240,10 @@ void expectOrthonormal(const Modal &m)
     const Eigen::VectorXd Mi = M->multiply(reduced[i]);
     const Eigen::VectorXd Ki = K->multiply(reduced[i]);
     for (std::size_t j = 0; j < count; ++j) {
-      EXPECT_NEAR(reduced[j].dot(Mi), i == j ? 1.0 : 0.0, 1e-9) << "modes " << i + 1 << ", " << j + 1;
-      EXPECT_NEAR(reduced[j].dot(Ki) / lambdaMax, i == j ? m.result.eigenvalues[i] / lambdaMax : 0.0,
-                  1e-9)
+      EXPECT_NEAR(reduced[j].dot(Mi), i == j ? 1.0 : 0.0, 1e-9)
+          << "modes " << i + 1 << ", " << j + 1;
+      EXPECT_NEAR(reduced[j].dot(Ki) / lambdaMax,
+                  i == j ? m.result.eigenvalues[i] / lambdaMax : 0.0, 1e-9)
           << "modes " << i + 1 << ", " << j + 1;
     }
   }
@@ -247,10 +252,10 @@ void expectOrthonormal(const Modal &m)
 TEST(FrequencyAnalysis, ModeShapesAreMassOrthonormal)
 {
   const BoxMesh mesh(ElementType::C3D10, {4, 2, 2}, {1.0, 0.3, 0.2}, 0.1);
-  const Modal m = run(
-      mesh.deck() + material(0.3) + "*BOUNDARY\n" +
-      boundaryLines(mesh.nodesWhere([](const Lattice &X) { return X[0] == 0; }), 1, 3) +
-      "*STEP\n*FREQUENCY\n8\n*END STEP\n");
+  const Modal m =
+      run(mesh.deck() + material(0.3) + "*BOUNDARY\n" +
+          boundaryLines(mesh.nodesWhere([](const Lattice &X) { return X[0] == 0; }), 1, 3) +
+          "*STEP\n*FREQUENCY\n8\n*END STEP\n");
   ASSERT_EQ(m.result.modeShapes.size(), 8u);
   for (std::size_t i = 1; i < 8; ++i) {
     EXPECT_LE(m.result.eigenvalues[i - 1], m.result.eigenvalues[i]); // ascending
@@ -269,8 +274,8 @@ TEST(FrequencyAnalysis, FreeBlockHasSixRigidBodyModes)
   const Modal m = run(mesh.deck() + material(0.3) + "*STEP\n*FREQUENCY\n8\n*END STEP\n");
   ASSERT_EQ(m.result.frequenciesHz.size(), 8u);
   EXPECT_LT(m.result.shift, 0.0);
-  const double eulerBernoulli = 4.7300408 * 4.7300408 / (2.0 * kPi * L * L) *
-                                std::sqrt(kE * h * h / (12.0 * kRho));
+  const double eulerBernoulli =
+      4.7300408 * 4.7300408 / (2.0 * kPi * L * L) * std::sqrt(kE * h * h / (12.0 * kRho));
   for (std::size_t i = 0; i < 6; ++i) {
     EXPECT_LT(m.result.frequenciesHz[i], 1e-4 * eulerBernoulli) << "rigid-body mode " << i + 1;
   }
@@ -311,7 +316,8 @@ TEST(FrequencyAnalysis, TensionRaisesBendingFrequencies)
   deck << mesh.deck() << material(0.3) << "*BOUNDARY\n"
        << boundaryLines(mesh.nodesWhere([](const Lattice &X) { return X[0] == 0; }), 1, 3)
        << "*STEP\n*STATIC\n*CLOAD\n";
-  const std::vector<int> tip = mesh.nodesWhere([&](const Lattice &X) { return X[0] == 2 * cells[0]; });
+  const std::vector<int> tip =
+      mesh.nodesWhere([&](const Lattice &X) { return X[0] == 2 * cells[0]; });
   for (int node : tip) {
     deck << node << ", 1, " << 2.0e8 * h * h / static_cast<double>(tip.size()) << "\n"; // ~200 MPa
   }
@@ -341,9 +347,10 @@ TEST(FrequencyAnalysis, MoreModesThanFreeDofsIsAnError)
 TEST(FrequencyAnalysis, MissingDensityIsAnError)
 {
   const BoxMesh mesh(ElementType::C3D8, {2, 1, 1}, {1.0, 0.1, 0.1});
-  const std::string deck = mesh.deck() + material(0.3, false) + "*BOUNDARY\n" +
-                           boundaryLines(mesh.nodesWhere([](const Lattice &X) { return X[0] == 0; }), 1, 3) +
-                           "*STEP\n*FREQUENCY\n2\n*END STEP\n";
+  const std::string deck =
+      mesh.deck() + material(0.3, false) + "*BOUNDARY\n" +
+      boundaryLines(mesh.nodesWhere([](const Lattice &X) { return X[0] == 0; }), 1, 3) +
+      "*STEP\n*FREQUENCY\n2\n*END STEP\n";
   const std::string m = errorOf(deck);
   EXPECT_TRUE(contains(m, "*DENSITY")) << m;
   EXPECT_TRUE(contains(m, "STEEL")) << m;

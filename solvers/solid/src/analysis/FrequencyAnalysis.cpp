@@ -28,7 +28,10 @@ std::string number(double value)
   return s.str();
 }
 
-double hertz(double lambda) { return lambda > 0.0 ? std::sqrt(lambda) / (2.0 * kPi) : 0.0; }
+double hertz(double lambda)
+{
+  return lambda > 0.0 ? std::sqrt(lambda) / (2.0 * kPi) : 0.0;
+}
 
 /// The *FREQUENCY data line as the user would write it, for the fixes in messages.
 std::string frequencyLine(int modes, const model::FrequencyRequest &f)
@@ -53,11 +56,13 @@ void checkRange(const model::Step &step)
                                      frequencyLine(f.modes, {f.modes, std::nullopt, f.upper}));
   }
   if (f.upper && !(*f.upper > 0.0 && (!f.lower || *f.upper >= *f.lower))) {
-    throw SolidError(step.where, "*FREQUENCY: the upper frequency " + number(*f.upper) +
-                                     " (field 3, cycles/time) is below the lower frequency " +
-                                     number(f.lower.value_or(0.0)) +
-                                     "; give lower <= upper or leave field 3 empty, e.g.\n" +
-                                     frequencyLine(f.modes, {f.modes, f.lower, std::nullopt}));
+    throw SolidError(
+        step.where,
+        "*FREQUENCY: the upper frequency " + number(*f.upper) + " (field 3, cycles/time) is " +
+            (*f.upper > 0.0 ? "below the lower frequency " + number(f.lower.value_or(0.0))
+                            : std::string("not positive")) +
+            "; give 0 <= lower <= upper or leave field 3 empty, e.g.\n" +
+            frequencyLine(f.modes, {f.modes, f.lower, std::nullopt}));
   }
 }
 
@@ -110,8 +115,8 @@ FrequencyResult FrequencyAnalysis::run(const StructuralSystem &system, const mod
     throw SolidError(step.where,
                      "*FREQUENCY asks for " + std::to_string(request.modes) +
                          " modes, but the model has " + std::to_string(n) +
-                         " free degrees of freedom, so at most " + std::to_string(std::max(0, n - 1)) +
-                         " modes can be computed" +
+                         " free degrees of freedom, so at most " +
+                         std::to_string(std::max(0, n - 1)) + " modes can be computed" +
                          (n > 1 ? "; ask for fewer, e.g.\n" + frequencyLine(n - 1, request)
                                 : std::string("; remove *BOUNDARY conditions or refine the mesh")));
   }
@@ -135,9 +140,9 @@ FrequencyResult FrequencyAnalysis::run(const StructuralSystem &system, const mod
   FrequencyResult result;
   result.shift = pairs.sigma;
   const double lowest = request.lower ? std::pow(2.0 * kPi * *request.lower, 2)
-                                     : -std::numeric_limits<double>::infinity();
+                                      : -std::numeric_limits<double>::infinity();
   const double highest = request.upper ? std::pow(2.0 * kPi * *request.upper, 2)
-                                      : std::numeric_limits<double>::infinity();
+                                       : std::numeric_limits<double>::infinity();
   double worstResidual = 0.0;
   for (Eigen::Index i = 0; i < pairs.values.size(); ++i) {
     const double lambda = pairs.values(i);
@@ -187,15 +192,15 @@ FrequencyResult FrequencyAnalysis::run(const StructuralSystem &system, const mod
     if (pairs.regularisation > 0.0) {
       s << " + " << pairs.regularisation << " diag(K)";
     }
-    s << " (" << pairs.factorisation << "), Lanczos converged after "
-      << pairs.restarts << " restarts, " << pairs.solves << " solves, largest residual "
-      << worstResidual << "\n";
+    s << " (" << pairs.factorisation << "), Lanczos converged after " << pairs.restarts
+      << " restarts, " << pairs.solves << " solves, largest residual " << worstResidual << "\n";
     for (std::size_t m = 0; m < result.eigenvalues.size(); ++m) {
       s << "  mode " << result.modeNumbers[m] << ": " << result.frequenciesHz[m]
         << " cycles/time (eigenvalue " << result.eigenvalues[m] << ")\n";
     }
-    const auto zero = std::count_if(result.eigenvalues.begin(), result.eigenvalues.end(),
-                                    [&](double lambda) { return std::abs(lambda) < pairs.roundOff; });
+    const auto zero =
+        std::count_if(result.eigenvalues.begin(), result.eigenvalues.end(),
+                      [&](double lambda) { return std::abs(lambda) < pairs.roundOff; });
     if (zero > 0) {
       s << "  note: " << zero
         << " mode(s) with frequency ~0: the stiffness is singular, by rigid-body motion (add "

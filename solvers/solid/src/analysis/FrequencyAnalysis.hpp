@@ -34,34 +34,24 @@ struct FrequencyResult {
 ///
 /// As ccx: the free dofs are those of nodes used by an element and not prescribed by a
 /// *BOUNDARY in force (the prescribed values are taken as zero); K is the tangent
-/// stiffness of @p system at @p u0, M the consistent mass (StructuralSystem::assembleMass,
-/// each element with its own integration scheme as ccx uses in *FREQUENCY: C3D20R
-/// 2x2x2). The step.frequency.modes lowest modes are computed and, when the *FREQUENCY
-/// line gives a range (lower, upper in cycles/time), only those with
+/// stiffness of @p system at @p u0, M the consistent mass of StructuralSystem::assembleMass
+/// (ccx's *FREQUENCY integrates it with each element's own scheme, e_c3d.f with
+/// intscheme = 0: C3D4 1 point, C3D10 4, C3D20R 2x2x2). The step.frequency.modes lowest
+/// modes are computed (ShiftInvertLanczos: Spectra, K - sigma M factorised once) and,
+/// when the *FREQUENCY line gives a range (lower, upper in cycles/time), only those with
 /// (2 pi lower)^2 <= lambda <= (2 pi upper)^2 are returned: ccx computes as many modes as
 /// requested and filters them (ccx manual: "if the highest calculated frequency is smaller
 /// than the upper value of the requested frequency range, there is no guarantee that all
 /// eigenfrequencies within the requested range were calculated"); it does not shift to
 /// the lower bound, and neither does this.
 ///
-/// Solver: Spectra's shift-invert Lanczos (SymGEigsShiftSolver, GEigsMode::ShiftInvert,
-/// M inner product, ncv = min(n, max(2 modes + 1, 20)) vectors, tolerance 1e-10) on
-/// (K - sigma M)^-1 M, the shifted matrix factorised once by SparseSystem. The shift is
-/// sigma = 0 when K is positive definite (CHOLMOD Cholesky succeeds). Otherwise (K
-/// singular: an unsupported, free-floating structure, whose rigid-body modes come out
-/// with lambda ~ 0; or indefinite: a buckled prestressed state) sigma = -s with s = 1e-6
-/// min_i K_ii / M_ii, which makes K - sigma M positive definite for any positive
-/// semi-definite K with a positive definite M; where a deformation has neither stiffness
-/// nor mass (C3D20R zero-energy modes with a 2x2x2 mass), 1e-12 diag(K) is added as well,
-/// which gives such modes an infinite eigenvalue. (ccx factorises K - 1 M with an LDL^T
-/// and gets the modes closest to lambda = 1, the same modes in practice.)
-///
 /// Reference state: ccx's *FREQUENCY uses the linear stiffness of the undeformed
 /// structure, even after an NLGEOM step (frequencys.f resets the carried-over NLGEOM flag
 /// iperturb(1) = 2 to 0); only *STEP, PERTURBATION takes the tangent at the displacement
-/// of the previous step, with its stress stiffening. So pass a Linear-kinematics system
-/// for ccx's default (u0 is then irrelevant), and a TotalLagrangian system with the
-/// previous step's displacement for PERTURBATION.
+/// of the previous step, with its stress stiffening (ccx 2.20: a cantilever after an NLGEOM
+/// tension step has its unloaded frequencies; after the same step with PERTURBATION they
+/// double). So pass a Linear-kinematics system for ccx's default (u0 is then irrelevant),
+/// and a TotalLagrangian system with the previous step's displacement for PERTURBATION.
 class FrequencyAnalysis final {
 public:
   /// @param system the discretised model (K and M)

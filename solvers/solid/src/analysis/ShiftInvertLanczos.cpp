@@ -56,8 +56,8 @@ Shifted factorise(const StructuralSystem &system, const std::vector<bool> &free,
   if (epsilon > 0.0) {
     const Eigen::VectorXd diagonal = K.matrix().diagonal();
     for (std::size_t i = 0; i < K.freeDofs().size(); ++i) {
-      const Eigen::Matrix<double, 1, 1> entry(
-          epsilon * std::abs(diagonal(static_cast<Eigen::Index>(i))));
+      const Eigen::Matrix<double, 1, 1> entry(epsilon *
+                                              std::abs(diagonal(static_cast<Eigen::Index>(i))));
       shifted.matrix->add({K.freeDofs()[i]}, entry);
     }
   }

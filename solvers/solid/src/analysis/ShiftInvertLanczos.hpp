@@ -14,9 +14,9 @@ namespace couplet::solid::analysis {
 /// The lowest eigenpairs of K phi = lambda M phi over the free dofs, as ShiftInvertLanczos
 /// found them.
 struct Eigenpairs {
-  Eigen::VectorXd values;  ///< ascending
-  Eigen::MatrixXd vectors; ///< columns M-orthonormal (up to the tolerance), free dofs
-  Eigen::Index converged = 0; ///< < the requested count when Lanczos did not converge
+  Eigen::VectorXd values;      ///< ascending
+  Eigen::MatrixXd vectors;     ///< columns M-orthonormal (up to the tolerance), free dofs
+  Eigen::Index converged = 0;  ///< < the requested count when Lanczos did not converge
   double sigma = 0.0;          ///< the shift of the factorised K - sigma M
   double regularisation = 0.0; ///< epsilon of an epsilon diag(K) added to it, or 0
   std::string factorisation;   ///< SparseSystem::solverName() of K - sigma M

@@ -15,8 +15,7 @@ void ShiftInvertOperator::set_shift(double sigma)
 {
   if (sigma != _sigma) {
     throw std::logic_error("ShiftInvertOperator: Spectra asks for shift " + std::to_string(sigma) +
-                           " but the matrix was factorised with shift " +
-                           std::to_string(_sigma));
+                           " but the matrix was factorised with shift " + std::to_string(_sigma));
   }
 }
 
