@@ -4,13 +4,16 @@
 //   couplet-solid cantilever.inp     # or: couplet-solid cantilever
 //
 // 1. Read and check the deck (ModelBuilder); print nodes, elements and steps.
-// 2. Refuse, before solving anything, the steps this build cannot run yet (NLGEOM,
-//    *DYNAMIC, *FREQUENCY), naming file:line of the *STEP.
-// 3. Solve the steps in order with LinearStaticSolver (ccx OP=MOD carry-over).
-// 4. Hand each step's result to output::OutputManager, which writes the output requests
-//    (*NODE PRINT -> JOB.<NSET>.csv, .rf.csv and JOB.dat; *NODE FILE and *EL FILE ->
-//    JOB.<step>.vtu plus the series JOB.pvd).
-#include "fe/LinearStaticSolver.hpp"
+// 2. Check every step's output requests before solving anything (OutputManager::check).
+// 3. Run the steps in order, each starting from the state the previous one ended in:
+//    *STATIC and *DYNAMIC through StructureSolver driven by StepRunner (the same hooks a
+//    coupling adapter drives), *FREQUENCY through FrequencyAnalysis.
+// 4. Hand every converged increment (or the modes) to output::OutputManager, which writes
+//    the output requests (*NODE PRINT -> JOB.<NSET>.csv, .rf.csv, .v.csv and JOB.dat;
+//    *NODE FILE and *EL FILE -> JOB.<step>[.<increment>].vtu plus the series JOB.pvd).
+#include "analysis/FrequencyAnalysis.hpp"
+#include "analysis/StepRunner.hpp"
+#include "analysis/StructureSolver.hpp"
 #include "model/ModelBuilder.hpp"
 #include "output/OutputManager.hpp"
 #include "util/SolidError.hpp"
@@ -29,10 +32,13 @@ const char *const usage =
     "usage: couplet-solid JOB[.inp]\n"
     "\n"
     "Reads the CalculiX/Abaqus deck JOB.inp (\".inp\" is appended if missing) and runs its\n"
-    "steps in order. Supported so far: small-strain linear *STATIC steps.\n"
+    "steps in order: *STATIC and *DYNAMIC (HHT-alpha), small strain or NLGEOM (total\n"
+    "Lagrangian, St. Venant-Kirchhoff), and *FREQUENCY (lowest modes, in Hz).\n"
     "Output, next to the deck's job name:\n"
     "  *NODE PRINT, NSET=X with U   JOB.X.csv     time,node,ux,uy,uz\n"
     "  *NODE PRINT, NSET=X with RF  JOB.X.rf.csv  time,node,rfx,rfy,rfz\n"
+    "  *NODE PRINT, NSET=X with V   JOB.X.v.csv   time,node,vx,vy,vz (*DYNAMIC)\n"
+    "  *FREQUENCY                   JOB.frequencies.csv  mode,eigenvalue,frequency_hz\n"
     "  *NODE PRINT (all variables)  JOB.dat       as CalculiX 2.20 prints it\n"
     "  *NODE FILE with U (and RF)   JOB.<step>.vtu per step and the series JOB.pvd\n"
     "  *EL FILE with S (and E)      arrays S, Mises (and E) in the same JOB.<step>.vtu\n"
@@ -43,22 +49,85 @@ double secondsSince(std::chrono::steady_clock::time_point start)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-/// Step 2: the first step this build cannot run, as a SolidError.
-void checkSupported(const model::Model &model)
+const char *procedureName(const model::Step &step)
 {
-  const char *const tail = " steps are not supported yet by couplet-solid (linear *STATIC only so far)";
-  for (const model::Step &step : model.steps) {
-    if (step.procedure == model::Procedure::Dynamic) {
-      throw SolidError(step.where, std::string("*DYNAMIC") + tail);
-    }
-    if (step.procedure == model::Procedure::Frequency) {
-      throw SolidError(step.where, std::string("*FREQUENCY") + tail);
-    }
-    if (step.nlgeom) {
-      throw SolidError(step.where, std::string("*STEP, NLGEOM") + tail +
-                                       "; remove NLGEOM for a small-strain analysis");
-    }
+  switch (step.procedure) {
+  case model::Procedure::Static: return "*STATIC";
+  case model::Procedure::Dynamic: return "*DYNAMIC";
+  case model::Procedure::Frequency: return "*FREQUENCY";
   }
+  return "?";
+}
+
+/// A *STATIC or *DYNAMIC step: increments through the solver hooks, each written out.
+void runTimeStep(const model::Model &model, std::size_t s, analysis::SolverState &state,
+                 bool &hasState, output::OutputManager &output)
+{
+  const model::Step &step = model.steps[s];
+  analysis::StructureSolver solver(model, s, hasState ? &state : nullptr, &std::cout);
+  const bool nonlinear = solver.system().kinematics() == fe::Kinematics::TotalLagrangian;
+  std::printf("step %zu (%s): %s%s, %s, %d dofs, period %g, first increment %g%s\n", s + 1,
+              step.where.str().c_str(), procedureName(step),
+              solver.dynamic() ? (" HHT alpha " + std::to_string(step.alpha)).c_str() : "",
+              nonlinear ? "NLGEOM (total Lagrangian, St. Venant-Kirchhoff)" : "small strain",
+              solver.system().dofCount(), step.incrementation.period, step.incrementation.initial,
+              step.incrementation.direct ? " (DIRECT)" : "");
+  const auto start = std::chrono::steady_clock::now();
+  int iterations = 0;
+  const bool reactions = output.wants("RF");
+  analysis::StepRunner::run(solver, &std::cout,
+                            [&](const analysis::StructureSolver &solved, bool last) {
+                              iterations += solved.lastIterations();
+                              const analysis::SolverState &x = solved.state();
+                              const Eigen::VectorXd rf =
+                                  reactions ? solved.reactions() : Eigen::VectorXd();
+                              output.write({x.totalTime, x.increment, &x.displacement,
+                                            solved.dynamic() ? &x.velocity : nullptr,
+                                            reactions ? &rf : nullptr},
+                                           last);
+                            });
+  state = solver.saveState();
+  hasState = true;
+  const double seconds = secondsSince(start);
+  std::printf("  step %zu done: %d increments, %d Newton iterations, %.3f s (%.4f s per "
+              "increment), max |u| = %.6g\n",
+              s + 1, state.increment, iterations, seconds,
+              state.increment > 0 ? seconds / state.increment : 0.0,
+              state.displacement.size() ? state.displacement.cwiseAbs().maxCoeff() : 0.0);
+}
+
+/// A *FREQUENCY step: the lowest modes about the current state (which it does not change).
+void runFrequencyStep(const model::Model &model, std::size_t s, const analysis::SolverState &state,
+                      bool hasState, output::OutputManager &output)
+{
+  const model::Step &step = model.steps[s];
+  const analysis::StructuralSystem system(model, analysis::StructuralSystem::kinematicsOf(model, s));
+  std::printf("step %zu (%s): *FREQUENCY, %d modes, %d dofs\n", s + 1, step.where.str().c_str(),
+              step.frequency.modes, system.dofCount());
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::VectorXd u0 =
+      hasState ? state.displacement : Eigen::VectorXd::Zero(system.dofCount());
+  const fe::ActiveConditions conditions = fe::ActiveConditions::of(model, system.dofs(), s);
+  const analysis::FrequencyResult result =
+      analysis::FrequencyAnalysis::run(system, step, conditions, u0, &std::cout);
+  // RF of a mode: the nodal forces K phi, with K the tangent at u0 (a central difference
+  // of f_int along phi, exact for small strain).
+  const bool reactions = output.wants("RF");
+  std::vector<Eigen::VectorXd> forces(result.modeShapes.size());
+  std::vector<output::ModeShape> modes;
+  for (std::size_t m = 0; m < result.modeShapes.size(); ++m) {
+    if (reactions) {
+      const double h = 1e-7 / std::max(1e-300, result.modeShapes[m].cwiseAbs().maxCoeff());
+      Eigen::VectorXd plus, minus;
+      system.internalForce(u0 + h * result.modeShapes[m], plus, nullptr);
+      system.internalForce(u0 - h * result.modeShapes[m], minus, nullptr);
+      forces[m] = (plus - minus) / (2.0 * h);
+    }
+    modes.push_back({result.modeNumbers[m], result.eigenvalues[m], &result.modeShapes[m],
+                     reactions ? &forces[m] : nullptr});
+  }
+  output.writeModes(modes, (hasState ? state.totalTime : 0.0) + 1.0);
+  std::printf("  step %zu done: %zu modes, %.3f s\n", s + 1, modes.size(), secondsSince(start));
 }
 
 int run(const std::string &argument)
@@ -77,25 +146,20 @@ int run(const std::string &argument)
   std::printf("  %zu nodes, %zu elements, %zu steps (%.3f s)\n", model.nodes.size(),
               model.elements.size(), model.steps.size(), secondsSince(start));
 
-  // 2. Refuse what we cannot run or write yet, before spending time on the steps we can.
-  checkSupported(model);
+  // 2. Refuse output we cannot write, before spending time on the steps.
   output::OutputManager::check(model);
 
   // 3.-4. Solve the steps in order and write their output.
-  const fe::LinearStaticSolver solver(model);
   output::OutputManager output(model, job, {output::VtuFormat::AppendedBase64, &std::cout});
-  double time = 0.0;
+  analysis::SolverState state;
+  bool hasState = false;
   for (std::size_t s = 0; s < model.steps.size(); ++s) {
-    const model::Step &step = model.steps[s];
-    std::printf("step %zu (%s): *STATIC, linear, %d dofs\n", s + 1, step.where.str().c_str(),
-                solver.dofs().size());
     output.beginStep(s);
-    start = std::chrono::steady_clock::now();
-    const fe::StaticSolution sol = solver.solve(s);
-    time += step.incrementation.period; // a static step's output time: end of its period
-    std::printf("  solved in %.3f s, max |u| = %.6g\n", secondsSince(start),
-                sol.displacement.size() ? sol.displacement.cwiseAbs().maxCoeff() : 0.0);
-    output.write({time, 1, &sol.displacement, nullptr, &sol.reaction}, true);
+    if (model.steps[s].procedure == model::Procedure::Frequency) {
+      runFrequencyStep(model, s, state, hasState, output);
+    } else {
+      runTimeStep(model, s, state, hasState, output);
+    }
   }
   std::cout << "couplet-solid: done\n";
   return 0;

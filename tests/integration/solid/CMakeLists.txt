@@ -16,9 +16,10 @@ add_test(NAME integration.solid-cantilever-stress
 add_test(NAME integration.solid-element-output
          COMMAND ${run} elfile ${solid} ${CMAKE_CURRENT_SOURCE_DIR}/elfile.inp
                  ${CMAKE_CURRENT_BINARY_DIR}/work/elfile)
-add_test(NAME integration.solid-dynamic-unsupported
-         COMMAND ${run} unsupported ${solid} ${CMAKE_CURRENT_SOURCE_DIR}/dynamic.inp
-                 ${CMAKE_CURRENT_BINARY_DIR}/work/dynamic)
+add_test(NAME integration.solid-nlgeom-c3d8i-unsupported
+         COMMAND ${run} unsupported ${solid} ${CMAKE_CURRENT_SOURCE_DIR}/nlgeom-c3d8i.inp
+                 ${CMAKE_CURRENT_BINARY_DIR}/work/nlgeom-c3d8i
+                 "element 1 is a C3D8I, whose incompatible modes are implemented for small strains only")
 # Output it cannot write is refused, not skipped.
 add_test(NAME integration.solid-element-output-unsupported
          COMMAND ${run} unsupported ${solid} ${CMAKE_CURRENT_SOURCE_DIR}/elfile-unsupported.inp
@@ -29,7 +30,7 @@ add_test(NAME integration.solid-static-velocity-unsupported
                  ${CMAKE_CURRENT_BINARY_DIR}/work/velocity-static
                  "\\*NODE PRINT asks for V \\(velocities\\), but step 1 \\(velocity-static\\.inp:[0-9]+\\) is a \\*STATIC step")
 set_tests_properties(integration.solid-cantilever integration.solid-cantilever-stress
-                     integration.solid-element-output integration.solid-dynamic-unsupported
+                     integration.solid-element-output integration.solid-nlgeom-c3d8i-unsupported
                      integration.solid-element-output-unsupported
                      integration.solid-static-velocity-unsupported
                      PROPERTIES LABELS integration TIMEOUT 60)

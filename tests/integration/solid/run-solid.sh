@@ -13,9 +13,8 @@
 #   run-solid.sh elfile SOLID DECK WORK
 #     *EL FILE S, E on two distorted C3D8: the VTU arrays, nodal S and E against ccx's
 #     (data/elfile.ccx-nodal.csv), JOB.dat against ccx's (data/elfile.ccx.dat).
-#   run-solid.sh unsupported SOLID DECK WORK [MESSAGE_REGEX]
-#     exit code 1 and "couplet-solid: error: JOB.inp:LINE: MESSAGE" on stderr (default
-#     message: "*DYNAMIC steps are not supported yet ...").
+#   run-solid.sh unsupported SOLID DECK WORK MESSAGE_REGEX
+#     exit code 1 and "couplet-solid: error: JOB.inp:LINE: MESSAGE" on stderr.
 set -u
 mode=$1 solid=$2 deck=$3 work=$4
 here=$(cd "$(dirname "$0")" && pwd)
@@ -38,7 +37,7 @@ cat stdout.txt stderr.txt
 
 if [ "$mode" = unsupported ]; then
   [ $rc -eq 1 ] || fail "expected exit code 1, got $rc"
-  message=${5:-'\*DYNAMIC steps are not supported yet by couplet-solid \(linear \*STATIC only so far\)'}
+  message=$5
   grep -Eq "^couplet-solid: error: $job\.inp:[0-9]+: $message" stderr.txt ||
     fail "stderr lacks the message /$message/ with file:line"
   echo "PASS"

@@ -4,11 +4,11 @@
 // tests on distorted elements and meshes, the total-Lagrangian measures against closed
 // forms (uniaxial stretch, rigid rotation, rotated stretch), and C3D8I's modes.
 #include "ElementTestSupport.hpp"
+#include "StaticRun.hpp"
 #include "StaticTestSupport.hpp"
 
 #include "fe/ElementStress.hpp"
 #include "fe/LinearElasticMaterial.hpp"
-#include "fe/LinearStaticSolver.hpp"
 #include "inp/InpReader.hpp"
 #include "model/ModelBuilder.hpp"
 #include "output/NodalStress.hpp"
@@ -317,7 +317,7 @@ TEST_P(NodalStressTest, SolvedUniaxialTensionPatch)
   }
   deck << "*END STEP\n";
   const model::Model model = boxModel(mesh, deck.str());
-  const StaticSolution sol = LinearStaticSolver(model).solve(0);
+  const testing::StaticSolution sol = testing::StaticRun(model).solve(0);
   const output::NodalStress r = output::NodalStress::compute(model, sol.displacement, false);
   for (Eigen::Index i = 0; i < r.stress.rows(); ++i) {
     EXPECT_NEAR(r.stress(i, 0), 1.0, 1e-9) << "node " << model.nodes[i].id;

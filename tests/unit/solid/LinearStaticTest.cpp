@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// Linear static analysis (module fe) through the real input path: decks written as .inp
+// Linear static analysis (modules fe, analysis) through the real input path: decks written as .inp
 // text, read by InpReader and checked by ModelBuilder. Patch tests on distorted meshes,
 // the rigid-body error, a cantilever against Timoshenko beam theory, consistent pressure
 // loads and gravity.
+#include "StaticRun.hpp"
 #include "StaticTestSupport.hpp"
 
-#include "fe/LinearStaticSolver.hpp"
 #include "inp/InpReader.hpp"
 #include "model/ModelBuilder.hpp"
 #include "util/SolidError.hpp"
@@ -24,6 +24,8 @@ namespace {
 using model::ElementType;
 using testing::BoxMesh;
 using testing::Lattice;
+using testing::StaticRun;
+using testing::StaticSolution;
 
 constexpr double kE = 1000.0;
 constexpr double kNu = 0.3;
@@ -51,7 +53,7 @@ model::Model build(const std::string &deck)
   return model::ModelBuilder::build(inp::InpReader::readString(deck, "test.inp"));
 }
 
-double component(const Eigen::VectorXd &v, const LinearStaticSolver &solver, int node, int c)
+double component(const Eigen::VectorXd &v, const StaticRun &solver, int node, int c)
 {
   return v(solver.dofs().dofOfNode(node, c));
 }
@@ -76,7 +78,7 @@ TEST_P(PatchTest, UniformTensionIsExact)
   }
   deck << "*END STEP\n";
   const model::Model model = build(deck.str());
-  const LinearStaticSolver solver(model);
+  const StaticRun solver(model);
   const StaticSolution sol = solver.solve(0);
 
   double reactionX = 0.0;
@@ -104,7 +106,7 @@ TEST(LinearStatic, RigidBodyMotionIsAnError)
   const BoxMesh mesh(ElementType::C3D8, {1, 1, 1}, {1.0, 1.0, 1.0});
   const model::Model model =
       build(meshAndMaterial(mesh) + "*STEP\n*STATIC\n*CLOAD\n7, 3, 1.\n*END STEP\n");
-  const LinearStaticSolver solver(model);
+  const StaticRun solver(model);
   try {
     solver.solve(0);
     FAIL() << "expected a SolidError";
@@ -125,7 +127,7 @@ TEST(LinearStatic, PartialSupportIsAnError)
       meshAndMaterial(mesh) + "*BOUNDARY\n" +
       boundaryLines(mesh.nodesWhere([](const Lattice &L) { return L[0] == 0; }), 1, 1) +
       "*STEP\n*STATIC\n*END STEP\n");
-  EXPECT_THROW(LinearStaticSolver(model).solve(0), SolidError);
+  EXPECT_THROW(StaticRun(model).solve(0), SolidError);
 }
 
 // 3. Cantilever 10 x 1 x 1, tip shear P (uniform traction, consistent nodal forces).
@@ -179,7 +181,7 @@ CantileverResult cantilever(ElementType type, const Lattice &cells)
   }
   deck << "*END STEP\n";
   const model::Model model = build(deck.str());
-  const LinearStaticSolver solver(model);
+  const StaticRun solver(model);
   const StaticSolution sol = solver.solve(0);
 
   const double I = h * h * h * h / 12.0, A = h * h;
@@ -237,7 +239,7 @@ TEST_P(PressureTest, ReactionsAreEquivalentNodalForces)
   }
   deck << "*END STEP\n";
   const model::Model model = build(deck.str());
-  const LinearStaticSolver solver(model);
+  const StaticRun solver(model);
   const StaticSolution sol = solver.solve(0);
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (const auto &[id, L] : mesh.nodes()) {
@@ -277,7 +279,7 @@ TEST_P(GravityTest, TotalForceIsWeight)
   const model::Model model = build(meshAndMaterial(mesh) +
                                    "*BOUNDARY\nNALL, 1, 3\n*STEP\n*STATIC\n*DLOAD\n"
                                    "EALL, GRAV, 9.81, 0., 0., -2.\n*END STEP\n");
-  const LinearStaticSolver solver(model);
+  const StaticRun solver(model);
   const StaticSolution sol = solver.solve(0);
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (const auto &[id, L] : mesh.nodes()) {
@@ -315,7 +317,7 @@ TEST(LinearStatic, PrescribedDisplacementCarriesOverSteps)
   }
   deck << "*END STEP\n*STEP\n*STATIC\n*END STEP\n";
   const model::Model model = build(deck.str());
-  const LinearStaticSolver solver(model);
+  const StaticRun solver(model);
   for (std::size_t step = 0; step < 2; ++step) {
     const StaticSolution sol = solver.solve(step);
     for (const auto &[id, L] : mesh.nodes()) {
@@ -344,7 +346,7 @@ TEST(LinearStatic, UnconnectedNodeIsAnError)
                                    }), 1, 3) +
                                    "*STEP\n*STATIC\n*END STEP\n");
   try {
-    LinearStaticSolver(model).solve(0);
+    StaticRun(model).solve(0);
     FAIL() << "expected a SolidError";
   } catch (const SolidError &e) {
     EXPECT_NE(std::string(e.what()).find("node 1000"), std::string::npos) << e.what();
@@ -356,7 +358,7 @@ TEST(LinearStatic, MissingStepIsAnError)
 {
   const BoxMesh mesh(ElementType::C3D8, {1, 1, 1}, {1.0, 1.0, 1.0});
   const model::Model model = build(meshAndMaterial(mesh));
-  EXPECT_THROW(LinearStaticSolver(model).solve(0), SolidError);
+  EXPECT_THROW(StaticRun(model).solve(0), SolidError);
 }
 
 } // namespace

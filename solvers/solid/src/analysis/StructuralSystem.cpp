@@ -21,6 +21,16 @@ const model::Material &requireDensity(const model::Material &material, const std
 
 } // namespace
 
+fe::Kinematics StructuralSystem::kinematicsOf(const model::Model &model, std::size_t step)
+{
+  for (std::size_t s = 0; s <= step && s < model.steps.size(); ++s) {
+    if (model.steps[s].nlgeom) {
+      return fe::Kinematics::TotalLagrangian;
+    }
+  }
+  return fe::Kinematics::Linear;
+}
+
 StructuralSystem::StructuralSystem(const model::Model &model, fe::Kinematics kinematics)
     : _model(model), _dofs(model), _kinematics(kinematics),
       _materials(fe::elementMaterials(model))
@@ -30,8 +40,12 @@ StructuralSystem::StructuralSystem(const model::Model &model, fe::Kinematics kin
   for (std::size_t i = 0; i < model.elements.size(); ++i) {
     const model::Element &e = model.elements[i];
     const fe::LinearElasticMaterial material = fe::LinearElasticMaterial::of(*_materials[i]);
-    _elements.emplace_back(element::ElementLabel{e.type, e.id}, fe::elementCoordinates(model, e),
-                           material.elasticity(), kinematics);
+    try {
+      _elements.emplace_back(element::ElementLabel{e.type, e.id},
+                             fe::elementCoordinates(model, e), material.elasticity(), kinematics);
+    } catch (const SolidError &error) { // the element kernels know no file: add its line
+      throw SolidError(e.where, error.what());
+    }
     _elementDofs.push_back(_dofs.elementDofs(e));
   }
 }

@@ -23,6 +23,10 @@ public:
   ///         under TotalLagrangian kinematics.
   StructuralSystem(const model::Model &model, fe::Kinematics kinematics);
 
+  /// TotalLagrangian when step @p step or an earlier one is NLGEOM (ccx: NLGEOM stays on
+  /// for the following steps), else Linear.
+  static fe::Kinematics kinematicsOf(const model::Model &model, std::size_t step);
+
   const model::Model &model() const { return _model; }
   const fe::DofMap &dofs() const { return _dofs; }
   int dofCount() const { return _dofs.size(); }

@@ -15,17 +15,6 @@
 namespace couplet::solid::analysis {
 namespace {
 
-/// ccx: once a step is NLGEOM, the following steps are too.
-fe::Kinematics kinematicsOf(const model::Model &model, std::size_t step)
-{
-  for (std::size_t s = 0; s <= step; ++s) {
-    if (model.steps[s].nlgeom) {
-      return fe::Kinematics::TotalLagrangian;
-    }
-  }
-  return fe::Kinematics::Linear;
-}
-
 const model::Step &checkedStep(const model::Model &model, std::size_t step)
 {
   if (step >= model.steps.size()) {
@@ -56,7 +45,7 @@ StructureSolver::StructureSolver(const model::Model &model, std::size_t step,
                                  const SolverState *previous, std::ostream *progress,
                                  NewtonSettings settings)
     : _model(model), _stepIndex(step), _step(checkedStep(model, step)), _progress(progress),
-      _settings(settings), _system(model, kinematicsOf(model, step)),
+      _settings(settings), _system(model, StructuralSystem::kinematicsOf(model, step)),
       _dynamic(_step.procedure == model::Procedure::Dynamic)
 {
   const fe::DofMap &dofs = _system.dofs();
@@ -255,7 +244,9 @@ void StructureSolver::solve()
     const double change = maxAbs(u - s0.displacement);
     const bool smallResidual = residual <= _settings.residualTolerance * scale;
     const bool smallCorrection = k == 0 || correction <= _settings.correctionTolerance * change;
-    if ((smallResidual && smallCorrection) || residual == 0.0) {
+    // The first solve of a step always factorises, so that a model free to move rigidly
+    // is reported even when nothing loads it yet.
+    if (((smallResidual && smallCorrection) || residual == 0.0) && _factorisedOnce) {
       break;
     }
     if (k >= _settings.maxIterations) {
@@ -270,11 +261,23 @@ void StructureSolver::solve()
       }
       if (!_matrix->factorize()) {
         _factorisedFor = -1.0;
-        fail("the tangent stiffness is singular at " +
-             _system.dofs().describe(_matrix->breakdownDof()) +
-             " (a rigid-body mode: add *BOUNDARY conditions, or the structure buckled)");
+        const std::string where = _matrix->breakdownDof() >= 0
+                                      ? " (the factorisation broke down at " +
+                                            _system.dofs().describe(_matrix->breakdownDof()) + ")"
+                                      : "";
+        if (linear) { // no smaller increment can help
+          throw SolidError(_step.where,
+                           "the stiffness matrix is singular: the model is not fixed against "
+                           "rigid-body motion" + where +
+                           "; add *BOUNDARY conditions that hold every part in all three "
+                           "directions and against rotation, e.g.\n*BOUNDARY\nFIXED, 1, 3\n"
+                           "and check that every node belongs to an element");
+        }
+        fail("the tangent stiffness is singular" + where +
+             ": a rigid-body mode (add *BOUNDARY conditions) or a buckling load");
       }
       _factorisedFor = linear ? (_dynamic ? dt : 0.0) : -1.0;
+      _factorisedOnce = true;
     }
     du = _matrix->solve(r);
     correction = maxAbs(du);

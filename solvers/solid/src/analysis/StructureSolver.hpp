@@ -113,6 +113,7 @@ private:
   std::unique_ptr<fe::SparseSystem> _matrix;
   std::unique_ptr<fe::SparseSystem> _mass;
   double _factorisedFor = -1.0; ///< linear kinematics: dt of the factorised matrix
+  bool _factorisedOnce = false;
   Eigen::VectorXd _couplingForce;
   std::vector<std::pair<model::ElementFace, double>> _couplingPressures;
   SolverState _state;

@@ -121,8 +121,7 @@ bool SparseSystem::factorize()
   }
   if (!_useLdlt) {
     if (!_cholesky) {
-      _cholesky = std::make_unique<
-          Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>>();
+      _cholesky = std::make_unique<CholmodCholesky>();
       // CHOLMOD chooses simplicial or supernodal from the fill of the analysed pattern
       // (small 2D-like meshes factorise faster simplicially, large 3D ones supernodally).
       // CHOLMOD's switch (supernodal when flops / nnz(L) >= 40) assumes a tuned BLAS;
@@ -137,11 +136,21 @@ bool SparseSystem::factorize()
       _analysed = true;
     }
     _cholesky->factorize(_A);
-    if (_cholesky->info() == Eigen::Success) {
+    // A rigid-body mode factorises with a round-off small pivot: rcond ~ 1e-16 (sound
+    // structural matrices, even of thin or distorted meshes: 1e-4 and more).
+    if (_cholesky->info() == Eigen::Success && _cholesky->reciprocalCondition() > 1.0e-11) {
       return true;
+    }
+    if (_cholesky->info() == Eigen::Success) {
+      return ldltFactorize(); // find the dof where it breaks down, keep Cholesky for later
     }
     _useLdlt = true; // not positive definite: LDL^T from now on
   }
+  return ldltFactorize();
+}
+
+bool SparseSystem::ldltFactorize()
+{
   if (!_ldlt) {
     _ldlt = std::make_unique<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>>();
     _ldlt->analyzePattern(_A);

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #pragma once
-#include <Eigen/CholmodSupport>
+#include "fe/CholmodCholesky.hpp"
+
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseCore>
 
@@ -106,6 +107,7 @@ public:
 
 private:
   double *position(int row, int col);
+  bool ldltFactorize();
 
   std::vector<std::vector<int>> _elementDofs;
   std::vector<int> _scatter;              ///< per element, m x m value positions (-1: skip)
@@ -113,8 +115,7 @@ private:
   std::vector<int> _freeDofs;
   std::vector<int> _freeIndex;
   Eigen::SparseMatrix<double> _A; ///< lower triangle
-  std::unique_ptr<Eigen::CholmodDecomposition<Eigen::SparseMatrix<double>, Eigen::Lower>>
-      _cholesky;
+  std::unique_ptr<CholmodCholesky> _cholesky;
   std::unique_ptr<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower>> _ldlt;
   bool _analysed = false;
   bool _useLdlt = false;
