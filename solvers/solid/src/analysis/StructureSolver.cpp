@@ -213,8 +213,9 @@ void StructureSolver::solve()
   double scale = 0.0;
   int k = 0;
   for (;; ++k) {
+    // The residual first, without the tangent: the converged iterate needs no tangent.
     const bool reuse = linear && _factorisedFor == (_dynamic ? dt : 0.0);
-    _system.internalForce(u, fint, reuse ? nullptr : _matrix.get());
+    _system.internalForce(u, fint, nullptr);
     fext = externalForceAt(t1, u);
     Eigen::VectorXd rAll;
     if (_dynamic) {
@@ -255,6 +256,8 @@ void StructureSolver::solve()
            sci(correction) + ")");
     }
     if (!reuse) {
+      Eigen::VectorXd unused;
+      _system.internalForce(u, unused, _matrix.get());
       if (_dynamic) {
         _matrix->scale(stiffnessFactor);
         _matrix->addScaled(*_mass, massFactor);
