@@ -29,6 +29,25 @@ add_test(NAME integration.solid-static-velocity-unsupported
          COMMAND ${run} unsupported ${solid} ${CMAKE_CURRENT_SOURCE_DIR}/velocity-static.inp
                  ${CMAKE_CURRENT_BINARY_DIR}/work/velocity-static
                  "\\*NODE PRINT asks for V \\(velocities\\), but step 1 \\(velocity-static\\.inp:[0-9]+\\) is a \\*STATIC step")
+# Turek-Hron CSM (config-examples/turek-hron-csm, reference ../shared/reference/turek-hron.md):
+# CSM1/CSM2 on the 40 x 4 C3D20R flap within 0.5 % of the benchmark, the first 1.5 s of
+# CSM3 (20 x 2) against CalculiX's trace on the same deck, the flap's modes against ccx.
+set(csm ${PROJECT_SOURCE_DIR}/config-examples/turek-hron-csm)
+set(checkcsm ${CMAKE_CURRENT_SOURCE_DIR}/check-csm.py)
+foreach(name csm1 csm2 csm3-short flap-modes)
+  add_test(NAME integration.solid-${name}
+           COMMAND ${run} case ${solid} ${csm}/${name}.inp ${CMAKE_CURRENT_BINARY_DIR}/work/${name})
+endforeach()
+set_tests_properties(integration.solid-csm1 PROPERTIES ENVIRONMENT
+                     "CHECK=${checkcsm} static csm1.TIP.csv -7.187e-3 -66.10e-3 0.005")
+set_tests_properties(integration.solid-csm2 PROPERTIES ENVIRONMENT
+                     "CHECK=${checkcsm} static csm2.TIP.csv -0.4690e-3 -16.97e-3 0.005")
+set_tests_properties(integration.solid-csm3-short PROPERTIES ENVIRONMENT
+                     "CHECK=${checkcsm} trace csm3-short.TIP.csv ${CMAKE_CURRENT_SOURCE_DIR}/data/csm3-ccx-trace.csv 0.001")
+set_tests_properties(integration.solid-flap-modes PROPERTIES ENVIRONMENT
+                     "CHECK=${checkcsm} frequencies flap-modes.frequencies.csv ${CMAKE_CURRENT_SOURCE_DIR}/data/flap-modes-ccx.csv 0.005")
+set_tests_properties(integration.solid-csm1 integration.solid-csm2 integration.solid-csm3-short
+                     integration.solid-flap-modes PROPERTIES LABELS integration TIMEOUT 300)
 set_tests_properties(integration.solid-cantilever integration.solid-cantilever-stress
                      integration.solid-element-output integration.solid-nlgeom-c3d8i-unsupported
                      integration.solid-element-output-unsupported

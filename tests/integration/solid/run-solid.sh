@@ -13,6 +13,10 @@
 #   run-solid.sh elfile SOLID DECK WORK
 #     *EL FILE S, E on two distorted C3D8: the VTU arrays, nodal S and E against ccx's
 #     (data/elfile.ccx-nodal.csv), JOB.dat against ccx's (data/elfile.ccx.dat).
+#   run-solid.sh case SOLID DECK WORK
+#     a shipped case: the deck and the files it includes (*INCLUDE, INPUT=) are copied,
+#     couplet-solid must exit 0, then the command in $CHECK runs in the work directory
+#     (python3 check-csm.py ...) and decides.
 #   run-solid.sh unsupported SOLID DECK WORK MESSAGE_REGEX
 #     exit code 1 and "couplet-solid: error: JOB.inp:LINE: MESSAGE" on stderr.
 set -u
@@ -27,6 +31,11 @@ if [ "$mode" = cantilever-stress ]; then
   sed 's/^\*END STEP/*EL FILE\nS, E\n*END STEP/' "$deck" >"$work/$job.inp" || exit 2
 else
   cp "$deck" "$work/$job.inp" || exit 2
+fi
+if [ "$mode" = case ]; then
+  for inc in $(sed -n 's/^\*INCLUDE, *INPUT=\([^ ,]*\).*/\1/Ip' "$deck"); do
+    cp "$(dirname "$deck")/$inc" "$work/" || exit 2
+  done
 fi
 cd "$work" || exit 2
 fail() { echo "FAIL: $*"; exit 1; }
@@ -46,6 +55,10 @@ fi
 [ $rc -eq 0 ] || fail "couplet-solid exited with $rc"
 
 case $mode in
+case)
+  python3 $CHECK || exit 1
+  exit 0
+  ;;
 cantilever-stress)
   $check arrays "$job.1.vtu" U:3 RF:3 S:6 Mises:1 E:6 || exit 1
   $check nodal "$job.1.vtu" "$data/cantilever-elfile.ccx-nodal.csv" 5e-4 || exit 1
