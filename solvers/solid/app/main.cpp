@@ -96,32 +96,37 @@ void runTimeStep(const model::Model &model, std::size_t s, analysis::SolverState
               state.displacement.size() ? state.displacement.cwiseAbs().maxCoeff() : 0.0);
 }
 
-/// A *FREQUENCY step: the lowest modes about the current state (which it does not change).
+/// A *FREQUENCY step: the lowest modes of the undeformed structure, as ccx computes them
+/// without PERTURBATION (even after an NLGEOM step); it does not change the state.
 void runFrequencyStep(const model::Model &model, std::size_t s, const analysis::SolverState &state,
                       bool hasState, output::OutputManager &output)
 {
   const model::Step &step = model.steps[s];
-  const analysis::StructuralSystem system(model, analysis::StructuralSystem::kinematicsOf(model, s));
-  std::printf("step %zu (%s): *FREQUENCY, %d modes, %d dofs\n", s + 1, step.where.str().c_str(),
-              step.frequency.modes, system.dofCount());
+  const analysis::StructuralSystem system(model, fe::Kinematics::Linear);
+  std::printf("step %zu (%s): *FREQUENCY, %d modes, %d dofs, linear stiffness of the "
+              "undeformed structure\n",
+              s + 1, step.where.str().c_str(), step.frequency.modes, system.dofCount());
+  for (const model::Element &e : model.elements) {
+    if (e.type == model::ElementType::C3D8I) {
+      std::printf("  note: C3D8I elements (e.g. %d): their incompatible modes are condensed "
+                  "statically and carry no mass, while ccx gives them mass; frequencies can "
+                  "differ from ccx's by about 1 %%\n",
+                  e.id);
+      break;
+    }
+  }
   const auto start = std::chrono::steady_clock::now();
-  const Eigen::VectorXd u0 =
-      hasState ? state.displacement : Eigen::VectorXd::Zero(system.dofCount());
+  const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(system.dofCount());
   const fe::ActiveConditions conditions = fe::ActiveConditions::of(model, system.dofs(), s);
   const analysis::FrequencyResult result =
       analysis::FrequencyAnalysis::run(system, step, conditions, u0, &std::cout);
-  // RF of a mode: the nodal forces K phi, with K the tangent at u0 (a central difference
-  // of f_int along phi, exact for small strain).
+  // RF of a mode: the nodal forces K phi (f_int is linear in u here).
   const bool reactions = output.wants("RF");
   std::vector<Eigen::VectorXd> forces(result.modeShapes.size());
   std::vector<output::ModeShape> modes;
   for (std::size_t m = 0; m < result.modeShapes.size(); ++m) {
     if (reactions) {
-      const double h = 1e-7 / std::max(1e-300, result.modeShapes[m].cwiseAbs().maxCoeff());
-      Eigen::VectorXd plus, minus;
-      system.internalForce(u0 + h * result.modeShapes[m], plus, nullptr);
-      system.internalForce(u0 - h * result.modeShapes[m], minus, nullptr);
-      forces[m] = (plus - minus) / (2.0 * h);
+      system.internalForce(result.modeShapes[m], forces[m], nullptr);
     }
     modes.push_back({result.modeNumbers[m], result.eigenvalues[m], &result.modeShapes[m],
                      reactions ? &forces[m] : nullptr});

@@ -5,10 +5,10 @@
 // one element against its exact discrete value), M- and K-orthogonality of the mode
 // shapes, the six rigid-body modes of a free block, ccx's frequency range, the prestressed
 // reference state, and the error cases.
+#include "StaticRun.hpp"
 #include "StaticTestSupport.hpp"
 
 #include "analysis/FrequencyAnalysis.hpp"
-#include "fe/LinearStaticSolver.hpp"
 #include "inp/InpReader.hpp"
 #include "model/ModelBuilder.hpp"
 #include "util/SolidError.hpp"
@@ -217,7 +217,7 @@ void expectOrthonormal(const Modal &m)
     free[static_cast<std::size_t>(entry.first)] = false;
   }
   const std::unique_ptr<fe::SparseSystem> M = system.makeMatrix(free);
-  system.assembleMass(*M);
+  system.assembleMass(*M, fe::MassIntegration::ElementScheme); // as FrequencyAnalysis
   const std::unique_ptr<fe::SparseSystem> K = system.makeMatrix(free);
   Eigen::VectorXd fint;
   system.internalForce(Eigen::VectorXd::Zero(system.dofCount()), fint, K.get());
@@ -327,7 +327,7 @@ TEST(FrequencyAnalysis, TensionRaisesBendingFrequencies)
   EXPECT_NEAR(atRest.result.frequenciesHz[0] / linear.result.frequenciesHz[0], 1.0, 1e-9);
 
   const std::unique_ptr<model::Model> model = build(deck.str());
-  const Eigen::VectorXd u0 = fe::LinearStaticSolver(*model).solve(0).displacement;
+  const Eigen::VectorXd u0 = testing::StaticRun(*model).solve(0).displacement;
   const Modal tensioned = run(deck.str(), 1, u0, fe::Kinematics::TotalLagrangian);
   // Rayleigh: the tension T = 200 MPa A adds about (T / (rho A)) int w'^2 / int w^2 to
   // lambda, several times the unstressed value here.

@@ -125,7 +125,8 @@ FrequencyResult FrequencyAnalysis::run(const StructuralSystem &system, const mod
   Eigen::VectorXd fint;
   system.internalForce(u0, fint, K.get());
   std::unique_ptr<fe::SparseSystem> M = system.makeMatrix(free);
-  system.assembleMass(*M); // throws for a material without *DENSITY
+  // ccx integrates the mass with the element's own scheme in *FREQUENCY steps.
+  system.assembleMass(*M, fe::MassIntegration::ElementScheme); // throws without *DENSITY
 
   Eigenpairs pairs = ShiftInvertLanczos::lowest(system, free, *K, *M, request.modes, step.where);
   if (pairs.converged < request.modes) {

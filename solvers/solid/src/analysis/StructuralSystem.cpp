@@ -81,14 +81,15 @@ void StructuralSystem::internalForce(const Eigen::VectorXd &u, Eigen::VectorXd &
   }
 }
 
-void StructuralSystem::assembleMass(fe::SparseSystem &mass) const
+void StructuralSystem::assembleMass(fe::SparseSystem &mass, fe::MassIntegration integration) const
 {
   mass.setZero();
   for (std::size_t i = 0; i < _elements.size(); ++i) {
     const model::Element &e = _model.elements[i];
     const double rho = *requireDensity(*_materials[i], "a dynamic or frequency step").density;
-    mass.add(_elementDofs[i],
-             fe::ElementMass::compute({e.type, e.id}, fe::elementCoordinates(_model, e), rho));
+    mass.add(_elementDofs[i], fe::ElementMass::compute({e.type, e.id},
+                                                       fe::elementCoordinates(_model, e), rho,
+                                                       integration));
   }
 }
 

@@ -2,6 +2,7 @@
 #pragma once
 #include "fe/ActiveConditions.hpp"
 #include "fe/DofMap.hpp"
+#include "fe/ElementMass.hpp"
 #include "fe/SolidElement.hpp"
 #include "fe/SparseSystem.hpp"
 #include "model/Model.hpp"
@@ -40,9 +41,11 @@ public:
   /// and receives the tangent stiffness at u (free dofs only).
   void internalForce(const Eigen::VectorXd &u, Eigen::VectorXd &fint,
                      fe::SparseSystem *tangent) const;
-  /// The consistent mass matrix into @p mass (set to zero first).
+  /// The consistent mass matrix into @p mass (set to zero first), integrated as
+  /// @p integration says (Full for dynamics, ElementScheme for *FREQUENCY, as ccx).
   /// @throws SolidError naming the *MATERIAL when a material has no *DENSITY.
-  void assembleMass(fe::SparseSystem &mass) const;
+  void assembleMass(fe::SparseSystem &mass,
+                    fe::MassIntegration integration = fe::MassIntegration::Full) const;
   /// f_ext of @p conditions at displacement @p u (follower pressure needs u): concentrated
   /// loads, pressure and gravity.
   /// @throws SolidError for GRAV on an element whose material has no *DENSITY.

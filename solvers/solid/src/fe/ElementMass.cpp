@@ -6,12 +6,14 @@
 namespace couplet::solid::fe {
 
 Eigen::MatrixXd ElementMass::compute(const element::ElementLabel &label,
-                                     const element::NodeCoordinates &X, double density)
+                                     const element::NodeCoordinates &X, double density,
+                                     MassIntegration integration)
 {
   const element::ReferenceElement &ref = element::ReferenceElement::of(label.type);
   const int n = ref.nodeCount();
   Eigen::MatrixXd scalar = Eigen::MatrixXd::Zero(n, n);
-  const element::QuadratureRule &rule = ref.massRule();
+  const element::QuadratureRule &rule =
+      integration == MassIntegration::Full ? ref.massRule() : ref.rule();
   element::PointGeometry g;
   element::ShapeValues N;
   element::ShapeGradients dNdxi;

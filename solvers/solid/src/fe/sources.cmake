@@ -6,6 +6,5 @@ list(APPEND COUPLET_SOLID_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/ElementStiffness.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ElementStress.cpp
   ${CMAKE_CURRENT_LIST_DIR}/LinearElasticMaterial.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/LinearStaticSolver.cpp
   ${CMAKE_CURRENT_LIST_DIR}/SolidElement.cpp
   ${CMAKE_CURRENT_LIST_DIR}/SparseSystem.cpp)
