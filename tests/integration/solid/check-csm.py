@@ -9,6 +9,9 @@
       u_x(A), u_y(A) at every time of TRACE.csv (time,ux,uy): the largest difference
       within TOL of max |u_y| of the trace; mean, amplitude and frequency over the last
       full period of both printed side by side
+  check-csm.py periodic JOB.TIP.csv MEAN_X AMP_X FREQ_X MEAN_Y AMP_Y FREQ_Y TOL
+      mean, amplitude and frequency of u_x(A), u_y(A) over the last full period within the
+      relative TOL of the given values (m, Hz): the full CSM3 validation
   check-csm.py frequencies JOB.frequencies.csv REF.csv TOL
       every mode of REF.csv (mode,frequency_hz) within the relative TOL
 """
@@ -69,6 +72,25 @@ def trace(path, reference, tol):
     return worst <= tol * scale
 
 
+def periodic(path, want, tol):
+    ours = first_node_trace(path)
+    times = sorted(ours)
+    ok = True
+    for c, name in ((0, "u_x"), (1, "u_y")):
+        p = ccx_dat.last_period(times, [ours[t][c] for t in times])
+        if p is None:
+            print(f"FAIL: {name}(A) holds no full period")
+            return False
+        got = (p["mean"], p["amplitude"], p["frequency"])
+        ref = want[3 * c:3 * c + 3]
+        errors = [(g - r) / r for g, r in zip(got, ref)]
+        print(f"{name}(A): {got[0] * 1e3:.3f} +- {got[1] * 1e3:.3f} mm [{got[2]:.4f} Hz], reference "
+              f"{ref[0] * 1e3:.3f} +- {ref[1] * 1e3:.3f} mm [{ref[2]:.4f} Hz]: "
+              + ", ".join(f"{e * 100:+.2f} %" for e in errors))
+        ok = ok and all(abs(e) <= tol for e in errors)
+    return ok
+
+
 def frequencies(path, reference, tol):
     ours = {int(r["mode"]): float(r["frequency_hz"]) for r in csv.DictReader(open(path))}
     ok = True
@@ -91,6 +113,8 @@ def main(argv):
         ok = static(argv[2], float(argv[3]), float(argv[4]), float(argv[5]))
     elif mode == "trace" and len(argv) == 5:
         ok = trace(argv[2], argv[3], float(argv[4]))
+    elif mode == "periodic" and len(argv) == 10:
+        ok = periodic(argv[2], [float(a) for a in argv[3:9]], float(argv[9]))
     elif mode == "frequencies" and len(argv) == 5:
         ok = frequencies(argv[2], argv[3], float(argv[4]))
     else:
