@@ -21,12 +21,9 @@ its message is printed, its columns show "-" and the exit code is 1.
 import argparse
 import importlib.util
 import os
-import resource
 import shutil
-import subprocess
 import sys
 import tempfile
-import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 REPO = os.path.dirname(os.path.dirname(HERE))
@@ -72,27 +69,6 @@ def block(lines, keyword_line):
     return lines[start:end]
 
 
-def run(command, work):
-    env = dict(os.environ, OMP_NUM_THREADS="1", CCX_NPROC_EQUATION_SOLVER="1")
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    start = time.perf_counter()
-    try:
-        p = subprocess.run(command, cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        code, text = p.returncode, p.stdout
-    except OSError as e:
-        code, text = 127, f"cannot run {command[0]}: {e}"
-    wall = time.perf_counter() - start
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    return code, wall, (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime), text
-
-
-def find_couplet(given):
-    for candidate in (given, os.environ.get("COUPLET_SOLID"), shutil.which("couplet-solid")):
-        if candidate:
-            return os.path.abspath(candidate) if os.path.exists(candidate) else candidate
-    return os.path.join(REPO, "build", "solvers", "solid", "couplet-solid")
-
-
 def last_lines(text, n=8):
     return "\n".join("    " + line for line in text.rstrip().splitlines()[-n:])
 
@@ -116,7 +92,7 @@ def main():
     if a.increments < 1 or a.dt <= 0:
         ap.error("needs --increments >= 1 and --dt > 0")
     mesher = load_mesher()
-    couplet = find_couplet(a.couplet)
+    couplet = ccx_dat.find_couplet(a.couplet)
     period = a.increments * a.dt
     base = a.keep or tempfile.mkdtemp(prefix="bench-csm3-")
     print(f"CSM3, {a.increments} increments of {a.dt} s (to t = {period:g} s), ALPHA={a.alpha}, one core each")
@@ -139,7 +115,7 @@ def main():
                 f.write("\n".join(lines) + "\n")
             with open(os.path.join(work, "csm3.inp"), "w") as f:
                 f.write(deck)
-            code, wall, cpu, text = run(command, work)
+            code, wall, cpu, text = ccx_dat.run_one_core(command, work)
             if solver == "ccx":
                 dat = os.path.join(work, "csm3.dat")
                 ok = code == 0 and "*ERROR" not in text and os.path.exists(dat)

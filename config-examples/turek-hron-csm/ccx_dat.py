@@ -32,7 +32,12 @@ Fortran may drop the E of three-digit exponents (1.234567-100); that is handled.
 """
 import collections
 import csv
+import os
 import re
+import resource
+import shutil
+import subprocess
+import time
 
 Block = collections.namedtuple("Block", "variable components nset time mode rows")
 Block.__doc__ = """One printed block: variable ("displacements"), components ("vx,vy,vz"),
@@ -220,3 +225,39 @@ def last_period(times, values):
     vmin = _peak(times, values, kmin)[1]
     return {"mean": 0.5 * (vmax + vmin), "amplitude": 0.5 * (vmax - vmin), "frequency": 1.0 / (end - start),
             "start": start, "end": end}
+
+
+# --- running the two codes ---------------------------------------------------------------
+
+ONE_CORE = {"OMP_NUM_THREADS": "1", "CCX_NPROC_EQUATION_SOLVER": "1"}
+
+
+def run_one_core(command, work, log_name=None):
+    """Runs command in work on one core (ccx's thread variables set to 1); returns
+    (exit code, wall s, CPU s (user + system of the child), combined output). With
+    log_name the output is also written to work/log_name."""
+    env = dict(os.environ, **ONE_CORE)
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
+    start = time.perf_counter()
+    try:
+        p = subprocess.run(command, cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        code, text = p.returncode, p.stdout
+    except OSError as e:
+        code, text = 127, f"cannot run {command[0]}: {e}\n"
+    wall = time.perf_counter() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    if log_name:
+        with open(os.path.join(work, log_name), "w") as f:
+            f.write(text)
+    return code, wall, cpu, text
+
+
+def find_couplet(given):
+    """couplet-solid: the given path, else $COUPLET_SOLID, else on PATH, else the build
+    directory of this checkout (build/solvers/solid/couplet-solid)."""
+    for candidate in (given, os.environ.get("COUPLET_SOLID"), shutil.which("couplet-solid")):
+        if candidate:
+            return os.path.abspath(candidate) if os.path.exists(candidate) else candidate
+    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+    return os.path.join(repo, "build", "solvers", "solid", "couplet-solid")

@@ -25,18 +25,14 @@ else build/solvers/solid/couplet-solid under the repository root.
 import argparse
 import math
 import os
-import resource
 import re
 import shutil
-import subprocess
 import sys
 import tempfile
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import ccx_dat  # noqa: E402
 
-ONE_CORE = {"OMP_NUM_THREADS": "1", "CCX_NPROC_EQUATION_SOLVER": "1"}
 _INCLUDE = re.compile(r"^\s*\*INCLUDE\s*,(.*)$", re.IGNORECASE)
 
 
@@ -86,32 +82,6 @@ def stage(deck, work):
         os.makedirs(os.path.dirname(target), exist_ok=True)
         shutil.copy(os.path.join(root, rel), target)
     return job
-
-
-def run(command, work, log_name):
-    """Runs command in work on one core; returns (exit code, wall s, CPU s (user + system), log)."""
-    env = dict(os.environ, **ONE_CORE)
-    before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    start = time.perf_counter()
-    try:
-        p = subprocess.run(command, cwd=work, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-        code, text = p.returncode, p.stdout
-    except OSError as e:
-        code, text = 127, f"cannot run {command[0]}: {e}\n"
-    wall = time.perf_counter() - start
-    after = resource.getrusage(resource.RUSAGE_CHILDREN)
-    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
-    with open(os.path.join(work, log_name), "w") as f:
-        f.write(text)
-    return code, wall, cpu, text
-
-
-def find_couplet(given):
-    for candidate in (given, os.environ.get("COUPLET_SOLID"), shutil.which("couplet-solid")):
-        if candidate:
-            return os.path.abspath(candidate) if os.path.exists(candidate) else candidate
-    repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    return os.path.join(repo, "build", "solvers", "solid", "couplet-solid")
 
 
 def ccx_failed(code, text, dat):
@@ -202,7 +172,7 @@ def main():
     nset = a.nset.upper()
     kinds = procedures(a.deck)
     kind = "FREQUENCY" if "FREQUENCY" in kinds else "DYNAMIC" if "DYNAMIC" in kinds else "STATIC"
-    couplet = find_couplet(a.couplet)
+    couplet = ccx_dat.find_couplet(a.couplet)
 
     base = a.keep or tempfile.mkdtemp(prefix="compare-with-ccx-")
     ccx_dir, cpl_dir = os.path.join(base, "ccx"), os.path.join(base, "couplet")
@@ -212,8 +182,8 @@ def main():
     stage(a.deck, cpl_dir)
     print(f"{job}: {', '.join(kinds) or 'no procedure'}; set {nset}; runs in {base}")
 
-    ccx_code, ccx_wall, ccx_cpu, ccx_log = run([a.ccx, job], ccx_dir, "ccx.log")
-    cpl_code, cpl_wall, cpl_cpu, cpl_log = run([couplet, job], cpl_dir, "couplet.log")
+    ccx_code, ccx_wall, ccx_cpu, ccx_log = ccx_dat.run_one_core([a.ccx, job], ccx_dir, "ccx.log")
+    cpl_code, cpl_wall, cpl_cpu, cpl_log = ccx_dat.run_one_core([couplet, job], cpl_dir, "couplet.log")
     print(f"ccx      {a.ccx}: exit {ccx_code}, {ccx_wall:.2f} s wall, {ccx_cpu:.2f} s CPU")
     print(f"couplet  {couplet}: exit {cpl_code}, {cpl_wall:.2f} s wall, {cpl_cpu:.2f} s CPU")
 

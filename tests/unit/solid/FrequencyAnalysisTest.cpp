@@ -27,6 +27,7 @@ namespace {
 using model::ElementType;
 using testing::BoxMesh;
 using testing::Lattice;
+using testing::boundaryLines;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kE = 210.0e9; // steel, SI units
@@ -47,15 +48,6 @@ std::string material(double nu, bool density = true)
   s << "*MATERIAL, NAME=STEEL\n*ELASTIC\n"
     << kE << ", " << nu << "\n"
     << (density ? "*DENSITY\n7850.\n" : "") << "*SOLID SECTION, ELSET=EALL, MATERIAL=STEEL\n";
-  return s.str();
-}
-
-std::string boundaryLines(const std::vector<int> &nodes, int first, int last)
-{
-  std::ostringstream s;
-  for (int n : nodes) {
-    s << n << ", " << first << ", " << last << "\n";
-  }
   return s.str();
 }
 

@@ -24,6 +24,7 @@ namespace {
 using model::ElementType;
 using testing::BoxMesh;
 using testing::Lattice;
+using testing::boundaryLines;
 using testing::StaticRun;
 using testing::StaticSolution;
 
@@ -36,15 +37,6 @@ std::string meshAndMaterial(const BoxMesh &mesh)
   std::ostringstream s;
   s << "*HEADING\nlinear static test\n" << mesh.deck() << "*MATERIAL, NAME=M\n*ELASTIC\n"
     << kE << ", " << kNu << "\n*DENSITY\n2.\n*SOLID SECTION, ELSET=EALL, MATERIAL=M\n";
-  return s.str();
-}
-
-std::string boundaryLines(const std::vector<int> &nodes, int first, int last)
-{
-  std::ostringstream s;
-  for (int n : nodes) {
-    s << n << ", " << first << ", " << last << "\n";
-  }
   return s.str();
 }
 

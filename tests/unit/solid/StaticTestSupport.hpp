@@ -19,6 +19,16 @@ namespace couplet::solid::testing {
 
 using Lattice = std::array<int, 3>;
 
+/// *BOUNDARY data lines "node, first, last" for every node of @p nodes.
+inline std::string boundaryLines(const std::vector<int> &nodes, int first, int last)
+{
+  std::ostringstream s;
+  for (int n : nodes) {
+    s << n << ", " << first << ", " << last << "\n";
+  }
+  return s.str();
+}
+
 class BoxMesh {
 public:
   /// @param cells elements per direction (tetrahedra: 6 per cell, Kuhn subdivision)
