@@ -16,11 +16,11 @@ add_test(NAME integration.solid-cantilever-stress
 add_test(NAME integration.solid-element-output
          COMMAND ${run} elfile ${solid} ${CMAKE_CURRENT_SOURCE_DIR}/elfile.inp
                  ${CMAKE_CURRENT_BINARY_DIR}/work/elfile)
-add_test(NAME integration.solid-nlgeom-c3d8i-unsupported
-         COMMAND ${run} unsupported ${solid} ${CMAKE_CURRENT_SOURCE_DIR}/nlgeom-c3d8i.inp
-                 ${CMAKE_CURRENT_BINARY_DIR}/work/nlgeom-c3d8i
-                 "element 1 is a C3D8I, whose incompatible modes are implemented for small strains only")
 # Output it cannot write is refused, not skipped.
+add_test(NAME integration.solid-nlgeom-c3d8i-stress-unsupported
+         COMMAND ${run} unsupported ${solid} ${CMAKE_CURRENT_SOURCE_DIR}/nlgeom-c3d8i-elfile.inp
+                 ${CMAKE_CURRENT_BINARY_DIR}/work/nlgeom-c3d8i-elfile
+                 "\\*EL FILE asks for S in step 1 \\(nlgeom-c3d8i-elfile\\.inp:[0-9]+\\), which is NLGEOM, and element 1 is a C3D8I")
 add_test(NAME integration.solid-element-output-unsupported
          COMMAND ${run} unsupported ${solid} ${CMAKE_CURRENT_SOURCE_DIR}/elfile-unsupported.inp
                  ${CMAKE_CURRENT_BINARY_DIR}/work/elfile-unsupported
@@ -49,7 +49,7 @@ set_tests_properties(integration.solid-flap-modes PROPERTIES ENVIRONMENT
 set_tests_properties(integration.solid-csm1 integration.solid-csm2 integration.solid-csm3-short
                      integration.solid-flap-modes PROPERTIES LABELS integration TIMEOUT 300)
 set_tests_properties(integration.solid-cantilever integration.solid-cantilever-stress
-                     integration.solid-element-output integration.solid-nlgeom-c3d8i-unsupported
+                     integration.solid-element-output integration.solid-nlgeom-c3d8i-stress-unsupported
                      integration.solid-element-output-unsupported
                      integration.solid-static-velocity-unsupported
                      PROPERTIES LABELS integration TIMEOUT 60)

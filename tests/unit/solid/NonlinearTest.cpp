@@ -110,9 +110,9 @@ TEST_P(TangentTest, RigidRotationIsStressFree)
 }
 
 INSTANTIATE_TEST_SUITE_P(Elements, TangentTest,
-                         ::testing::Values(ElementType::C3D8, ElementType::C3D20,
-                                           ElementType::C3D20R, ElementType::C3D4,
-                                           ElementType::C3D10),
+                         ::testing::Values(ElementType::C3D8, ElementType::C3D8I,
+                                           ElementType::C3D20, ElementType::C3D20R,
+                                           ElementType::C3D4, ElementType::C3D10),
                          [](const auto &info) {
                            return std::string(model::elementTypeName(info.param));
                          });
@@ -181,6 +181,39 @@ TEST(NonlinearStatic, UniaxialBarMatchesClosedForm)
                   tolerance * stretch);
     }
   }
+}
+
+TEST(NonlinearStatic, IncompatibleModesAvoidShearLockingUnderNlgeom)
+{
+  // A slender C3D8I cantilever (10 x 1 x 1, one element through the section) under a tip
+  // load small enough to stay linear: NLGEOM must give the small-strain C3D8I deflection
+  // (which is within a few % of beam theory), while plain C3D8 locks.
+  auto tipDeflection = [](ElementType type, bool nlgeom) {
+    const BoxMesh mesh(type, {10, 1, 1}, {10.0, 1.0, 1.0});
+    std::ostringstream s;
+    s << "*HEADING\ncantilever\n" << mesh.deck()
+      << "*MATERIAL, NAME=M\n*ELASTIC\n1000., 0.3\n*SOLID SECTION, ELSET=EALL, MATERIAL=M\n"
+         "*BOUNDARY\n";
+    for (int n : mesh.nodesWhere([](const Lattice &L) { return L[0] == 0; })) {
+      s << n << ", 1, 3\n";
+    }
+    s << "*STEP" << (nlgeom ? ", NLGEOM" : "") << "\n*STATIC\n*CLOAD\n";
+    const auto tip = mesh.nodesWhere([](const Lattice &L) { return L[0] == 20; });
+    for (int n : tip) {
+      s << n << ", 2, " << -1e-4 / static_cast<double>(tip.size()) << "\n";
+    }
+    s << "*END STEP\n";
+    const model::Model model = build(s.str());
+    StructureSolver solver(model, 0, nullptr, nullptr);
+    StepRunner::run(solver, nullptr, [](const StructureSolver &, bool) {});
+    return solver.displacement(tip.front())(1);
+  };
+  const double beam = -1e-4 * 1000.0 / (3.0 * 1000.0 / 12.0); // P L^3 / (3 E I)
+  const double linear = tipDeflection(ElementType::C3D8I, false);
+  const double nonlinear = tipDeflection(ElementType::C3D8I, true);
+  EXPECT_NEAR(nonlinear / linear, 1.0, 1e-4);
+  EXPECT_NEAR(nonlinear / beam, 1.0, 0.05);
+  EXPECT_LT(tipDeflection(ElementType::C3D8, true) / beam, 0.8); // locks without modes (0.65)
 }
 
 TEST(NonlinearStatic, NewtonFailureLeavesTheStateUnchanged)

@@ -2,11 +2,13 @@
 #include "fe/SolidElement.hpp"
 
 #include "element/ReferenceElement.hpp"
+#include "element/IncompatibleModes.hpp"
 #include "fe/ElementStiffness.hpp"
 #include "util/SolidError.hpp"
 
 #include <Eigen/Cholesky>
 
+#include <algorithm>
 #include <cmath>
 
 namespace couplet::solid::fe {
@@ -44,19 +46,28 @@ SolidElement::SolidElement(const element::ElementLabel &label, const element::No
   _LT = D.llt().matrixU(); // D = L L^T (D is positive definite for -1 < nu < 1/2)
   const element::ReferenceElement &ref = element::ReferenceElement::of(label.type);
   _nodeCount = ref.nodeCount();
+  _kernelNodes = _nodeCount;
+  element::IncompatibleModes::Centre centre;
   if (ref.hasIncompatibleModes()) {
-    if (kinematics == Kinematics::TotalLagrangian) {
-      throw SolidError("element " + std::to_string(label.id) +
-                       " is a C3D8I, whose incompatible modes are implemented for small "
-                       "strains only; remove NLGEOM from the *STEP or mesh with C3D20R (or "
-                       "C3D8) elements for geometrically nonlinear analysis");
+    if (kinematics == Kinematics::Linear) {
+      return; // evaluated through ElementStiffness (condensed modes)
     }
-    return; // evaluated through ElementStiffness (condensed modes)
+    // NLGEOM: the modes enter F like three more "nodes" whose gradients are the scaled
+    // mode gradients; evaluate() solves for their amplitudes element by element.
+    centre = element::IncompatibleModes::centre(label, X);
+    _kernelNodes = _nodeCount + element::IncompatibleModes::count;
   }
   element::PointGeometry g;
   for (int q = 0; q < ref.rule().size(); ++q) {
-    element::ElementGeometry::evaluate(label, ref.gradients(q), X, ref.rule().point(q), g);
-    _dNdX.push_back(g.dNdX);
+    const Eigen::Vector3d &xi = ref.rule().point(q);
+    element::ElementGeometry::evaluate(label, ref.gradients(q), X, xi, g);
+    element::ShapeGradients G(_kernelNodes, 3);
+    G.topRows(_nodeCount) = g.dNdX;
+    if (_kernelNodes > _nodeCount) {
+      G.bottomRows(element::IncompatibleModes::count) =
+          element::IncompatibleModes::physicalGradients(xi, centre, g.detJ);
+    }
+    _dNdX.push_back(G);
     _dV.push_back(g.detJ * ref.rule().weight(q));
   }
 }
@@ -64,7 +75,6 @@ SolidElement::SolidElement(const element::ElementLabel &label, const element::No
 void SolidElement::evaluate(const ElementVector &ue, ElementVector &fint,
                             ElementMatrix *tangent) const
 {
-  const int m = dofCount();
   if (_dNdX.empty()) { // C3D8I, small strain
     const Eigen::MatrixXd K = ElementStiffness::compute(_label, _X, _D);
     fint = K * ue;
@@ -73,13 +83,70 @@ void SolidElement::evaluate(const ElementVector &ue, ElementVector &fint,
     }
     return;
   }
+  if (_kernelNodes == _nodeCount) {
+    integrate(ue, fint, tangent);
+    return;
+  }
+  // C3D8I under NLGEOM: the mode amplitudes alpha solve f_alpha(u, alpha) = 0 (Newton, from
+  // alpha = 0: they are a function of u, so the element has no history to save); then
+  // f = f_u and the consistent tangent is the condensed K_uu - K_ua K_aa^-1 K_au.
+  const int m = dofCount();
+  constexpr int ma = 3 * element::IncompatibleModes::count;
+  ElementVector full = ElementVector::Zero(m + ma);
+  full.head(m) = ue;
+  ElementVector f;
+  ElementMatrix K;
+  double first = -1.0;
+  double previous = 0.0;
+  for (int iteration = 0;; ++iteration) {
+    integrate(full, f, &K);
+    const double r = f.tail(ma).cwiseAbs().maxCoeff();
+    // Force scale: the nodal forces, or what the element's stiffness makes of its
+    // displacements (a rigid motion leaves no stress, so f alone would be round-off).
+    const double scale =
+        std::max({f.head(m).cwiseAbs().maxCoeff(),
+                  K.diagonal().cwiseAbs().maxCoeff() * full.cwiseAbs().maxCoeff(), 1e-300});
+    if (first < 0.0) {
+      first = r;
+    }
+    const Eigen::Matrix<double, ma, ma> Kaa =
+        K.bottomRightCorner(ma, ma).selfadjointView<Eigen::Lower>();
+    // Converged, or at the round-off floor (Newton stops gaining: r no longer halves).
+    const bool floor = iteration >= 2 && r >= 0.5 * previous && r <= 1e-6 * scale;
+    previous = r;
+    if (r <= 1e-10 * scale || r <= 1e-12 * first || r == 0.0 || floor) {
+      fint = f.head(m);
+      if (tangent != nullptr) {
+        const ElementMatrix Kuu = K.topLeftCorner(m, m).selfadjointView<Eigen::Lower>();
+        const Eigen::Matrix<double, Eigen::Dynamic, ma, Eigen::ColMajor, 60, ma> Kua =
+            K.bottomLeftCorner(ma, m).transpose();
+        *tangent = Kuu - Kua * Kaa.ldlt().solve(Kua.transpose());
+      }
+      return;
+    }
+    if (iteration == 25) {
+      throw SolidError("element " + std::to_string(_label.id) +
+                       " (C3D8I): its incompatible modes did not converge in 25 iterations "
+                       "(residual " + std::to_string(r / scale) +
+                       " of the nodal forces); the element is too distorted for NLGEOM: "
+                       "refine the mesh or use C3D20R");
+    }
+    full.tail(ma) -= Kaa.ldlt().solve(f.tail(ma));
+  }
+}
+
+void SolidElement::integrate(const ElementVector &ue, ElementVector &fint,
+                             ElementMatrix *tangent) const
+{
+  const int n = _kernelNodes;
+  const int m = 3 * n;
   fint.setZero(m);
   if (tangent != nullptr) {
     tangent->setZero(m, m);
   }
   const bool large = _kinematics == Kinematics::TotalLagrangian;
   const Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor, 20, 3>> U(
-      ue.data(), _nodeCount, 3);
+      ue.data(), n, 3);
   StrainMatrix B;
   Eigen::Matrix<double, 6, Eigen::Dynamic, Eigen::ColMajor, 6, 60> LB;
   for (std::size_t q = 0; q < _dV.size(); ++q) {
@@ -113,8 +180,8 @@ void SolidElement::evaluate(const ElementVector &ue, ElementVector &fint,
           dV * (G * Smat);
       const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, 20, 20> Kg =
           GS * G.transpose();
-      for (int b = 0; b < _nodeCount; ++b) {
-        for (int a = b; a < _nodeCount; ++a) {
+      for (int b = 0; b < n; ++b) {
+        for (int a = b; a < n; ++a) {
           const double k = Kg(a, b);
           for (int i = 0; i < 3; ++i) {
             (*tangent)(3 * a + i, 3 * b + i) += k;

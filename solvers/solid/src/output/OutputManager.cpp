@@ -38,6 +38,17 @@ std::string procedureName(model::Procedure procedure)
   return "?";
 }
 
+/// ccx: once a step is NLGEOM, the following steps are too.
+bool nonlinearIn(const model::Model &model, std::size_t s)
+{
+  for (std::size_t k = 0; k <= s && k < model.steps.size(); ++k) {
+    if (model.steps[k].nlgeom) {
+      return true;
+    }
+  }
+  return false;
+}
+
 void checkStep(const model::Model &model, std::size_t s)
 {
   const model::Step &step = model.steps[s];
@@ -51,6 +62,18 @@ void checkStep(const model::Model &model, std::size_t s)
         throw SolidError(request.where, keyword(request.kind) + ": output variable " + variable +
                                             " is not supported by couplet-solid; use " +
                                             (nodal ? "U, V or RF" : "S or E"));
+      }
+      if (!nodal && nonlinearIn(model, s) && step.procedure != model::Procedure::Frequency) {
+        for (const model::Element &e : model.elements) {
+          if (e.type == model::ElementType::C3D8I) {
+            throw SolidError(request.where,
+                             "*EL FILE asks for " + variable + " in " + stepName +
+                                 ", which is NLGEOM, and element " + std::to_string(e.id) +
+                                 " is a C3D8I: its stresses and strains under NLGEOM would "
+                                 "leave out the incompatible modes and are not written; use "
+                                 "C3D20R (or C3D8) elements, or drop *EL FILE");
+          }
+        }
       }
       if (variable == "V" && step.procedure != model::Procedure::Dynamic) {
         const bool carried = model.steps[s].outputs.empty();
@@ -253,7 +276,8 @@ void OutputManager::write(const ResultFrame &frame, bool lastIncrementOfStep)
                                 ? std::string()
                                 : "." + std::to_string(frame.increment)) +
                            ".vtu";
-  writeVtu(path, file, *frame.displacement, frame.velocity, frame.reaction, step.nlgeom);
+  writeVtu(path, file, *frame.displacement, frame.velocity, frame.reaction,
+           nonlinearIn(_model, *_step));
   const bool first = _series.entries().empty();
   _series.add(frame.time, baseName(path));
   if (first) {
