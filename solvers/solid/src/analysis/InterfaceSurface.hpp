@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #pragma once
+#include "model/Model.hpp"
+
 #include <Eigen/Core>
 
 #include <string>
@@ -20,6 +22,10 @@ struct InterfaceSurface {
   std::vector<int> nodes;
   Eigen::Matrix<double, Eigen::Dynamic, 3> coordinates; ///< one row per entry of nodes
   std::vector<Face> faces;
+
+  /// The *SURFACE @p name (case-insensitive) of @p model.
+  /// @throws SolidError listing the defined surfaces when @p name is not one.
+  static InterfaceSurface of(const model::Model &model, const std::string &name);
 };
 
 } // namespace couplet::solid::analysis

@@ -2,15 +2,12 @@
 #include "analysis/StructureSolver.hpp"
 
 #include "analysis/NewtonFailure.hpp"
-#include "element/ReferenceElement.hpp"
 #include "util/SolidError.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <ostream>
-#include <cctype>
 #include <sstream>
-#include <unordered_map>
 
 namespace couplet::solid::analysis {
 namespace {
@@ -46,7 +43,7 @@ StructureSolver::StructureSolver(const model::Model &model, std::size_t step,
                                  NewtonSettings settings)
     : _model(model), _stepIndex(step), _step(checkedStep(model, step)), _progress(progress),
       _settings(settings), _system(model, StructuralSystem::kinematicsOf(model, step)),
-      _dynamic(_step.procedure == model::Procedure::Dynamic)
+      _dynamic(_step.procedure == model::Procedure::Dynamic), _coupling(_system)
 {
   const fe::DofMap &dofs = _system.dofs();
   const int n = dofs.size();
@@ -71,7 +68,6 @@ StructureSolver::StructureSolver(const model::Model &model, std::size_t step,
     _free[static_cast<std::size_t>(dof)] = false;
   }
   _matrix = _system.makeMatrix(_free);
-  _couplingForce = Eigen::VectorXd::Zero(n);
   if (_dynamic) {
     _alpha = _step.alpha;
     if (!(_alpha >= -1.0 / 3.0 - 1e-12 && _alpha <= 0.0)) {
@@ -119,14 +115,7 @@ Eigen::VectorXd StructureSolver::externalForceAt(double stepTime, const Eigen::V
   } else if (!_dynamic) {
     f *= stepTime / _step.incrementation.period;
   }
-  f += _couplingForce;
-  if (!_couplingPressures.empty()) {
-    fe::ActiveConditions pressures;
-    for (const auto &[face, p] : _couplingPressures) {
-      pressures.pressure[{face.element, face.face}] = p;
-    }
-    f += _system.externalForce(pressures, u);
-  }
+  f += _coupling.force(u);
   return f;
 }
 
@@ -336,92 +325,6 @@ Eigen::VectorXd StructureSolver::reactions() const
     rf(dof) = _state.internalForce(dof) - _state.externalForce(dof);
   }
   return rf;
-}
-
-InterfaceSurface StructureSolver::surface(const std::string &name) const
-{
-  std::string key = name;
-  std::transform(key.begin(), key.end(), key.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::toupper(c)); });
-  const auto it = _model.surfaces.find(key);
-  if (it == _model.surfaces.end()) {
-    std::string known;
-    for (const auto &[n, s] : _model.surfaces) {
-      known += (known.empty() ? "" : ", ") + n;
-    }
-    throw SolidError("the deck defines no *SURFACE named " + name + " (defined: " +
-                     (known.empty() ? "none" : known) +
-                     "); add e.g.\n*SURFACE, NAME=" + key + "\n<element>, S2");
-  }
-  InterfaceSurface out;
-  out.name = key;
-  std::unordered_map<int, bool> seen;
-  for (const model::ElementFace &f : it->second.faces) {
-    const model::Element &e = _model.elements[_model.elementIndex.at(f.element)];
-    const element::ElementFace &face = element::ReferenceElement::of(e.type).face(f.face);
-    InterfaceSurface::Face entry{f.element, f.face, {}};
-    for (int a = 0; a < face.nodeCount; ++a) {
-      const int id = e.nodes[static_cast<std::size_t>(face.nodes[static_cast<std::size_t>(a)])];
-      entry.nodes.push_back(id);
-      if (!seen[id]) {
-        seen[id] = true;
-        out.nodes.push_back(id);
-      }
-    }
-    out.faces.push_back(std::move(entry));
-  }
-  out.coordinates.resize(static_cast<Eigen::Index>(out.nodes.size()), 3);
-  for (std::size_t i = 0; i < out.nodes.size(); ++i) {
-    const auto &x = _model.nodes[_model.nodeIndex.at(out.nodes[i])].x;
-    out.coordinates.row(static_cast<Eigen::Index>(i)) << x[0], x[1], x[2];
-  }
-  return out;
-}
-
-void StructureSolver::setNodalForces(const std::vector<int> &nodes,
-                                     const Eigen::Matrix<double, Eigen::Dynamic, 3> &forces)
-{
-  if (static_cast<Eigen::Index>(nodes.size()) != forces.rows()) {
-    throw SolidError("setNodalForces: " + std::to_string(nodes.size()) + " nodes but " +
-                     std::to_string(forces.rows()) + " force rows");
-  }
-  Eigen::VectorXd f = Eigen::VectorXd::Zero(_system.dofCount());
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    if (_model.nodeIndex.count(nodes[i]) == 0) {
-      throw SolidError("setNodalForces: node " + std::to_string(nodes[i]) +
-                       " is not in the deck's *NODE list");
-    }
-    for (int c = 0; c < 3; ++c) {
-      f(_system.dofs().dofOfNode(nodes[i], c)) += forces(static_cast<Eigen::Index>(i), c);
-    }
-  }
-  _couplingForce = std::move(f);
-}
-
-void StructureSolver::setFacePressures(const std::vector<model::ElementFace> &faces,
-                                       const std::vector<double> &pressures)
-{
-  if (faces.size() != pressures.size()) {
-    throw SolidError("setFacePressures: " + std::to_string(faces.size()) + " faces but " +
-                     std::to_string(pressures.size()) + " pressures");
-  }
-  std::vector<std::pair<model::ElementFace, double>> list;
-  for (std::size_t i = 0; i < faces.size(); ++i) {
-    const auto it = _model.elementIndex.find(faces[i].element);
-    if (it == _model.elementIndex.end()) {
-      throw SolidError("setFacePressures: element " + std::to_string(faces[i].element) +
-                       " is not in the deck's *ELEMENT list");
-    }
-    const int count =
-        element::ReferenceElement::of(_model.elements[it->second].type).faceCount();
-    if (faces[i].face < 1 || faces[i].face > count) {
-      throw SolidError("setFacePressures: element " + std::to_string(faces[i].element) +
-                       " has faces 1.." + std::to_string(count) + ", not " +
-                       std::to_string(faces[i].face));
-    }
-    list.emplace_back(faces[i], pressures[i]);
-  }
-  _couplingPressures = std::move(list);
 }
 
 Eigen::Vector3d StructureSolver::displacement(int node) const

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #pragma once
+#include "analysis/CouplingLoads.hpp"
 #include "analysis/InterfaceSurface.hpp"
 #include "analysis/NewtonSettings.hpp"
 #include "analysis/SolverState.hpp"
@@ -65,15 +66,24 @@ public:
 
   // --- interface query ----------------------------------------------------------------
   /// @throws SolidError listing the defined surfaces when @p name is not one.
-  InterfaceSurface surface(const std::string &name) const;
-  /// Replaces the coupling forces: force(i) acts on node nodes[i] (ids) from now on, on
-  /// top of the deck's loads, not ramped. @throws SolidError for an unknown node.
+  InterfaceSurface surface(const std::string &name) const
+  {
+    return InterfaceSurface::of(_model, name);
+  }
+  /// Replaces the coupling forces (CouplingLoads::setNodalForces): on top of the deck's
+  /// loads, not ramped. @throws SolidError for an unknown node.
   void setNodalForces(const std::vector<int> &nodes,
-                      const Eigen::Matrix<double, Eigen::Dynamic, 3> &forces);
-  /// Replaces the coupling pressures: uniform pressure p[i] on faces[i] (positive pushes
-  /// into the element; follower under NLGEOM). @throws SolidError for an unknown face.
+                      const Eigen::Matrix<double, Eigen::Dynamic, 3> &forces)
+  {
+    _coupling.setNodalForces(nodes, forces);
+  }
+  /// Replaces the coupling pressures (CouplingLoads::setFacePressures).
+  /// @throws SolidError for an unknown face.
   void setFacePressures(const std::vector<model::ElementFace> &faces,
-                        const std::vector<double> &pressures);
+                        const std::vector<double> &pressures)
+  {
+    _coupling.setFacePressures(faces, pressures);
+  }
   /// Of node @p id in the current (last accepted) state. @throws SolidError if unknown.
   Eigen::Vector3d displacement(int node) const;
   Eigen::Vector3d velocity(int node) const;
@@ -114,8 +124,7 @@ private:
   std::unique_ptr<fe::SparseSystem> _mass;
   double _factorisedFor = -1.0; ///< linear kinematics: dt of the factorised matrix
   bool _factorisedOnce = false;
-  Eigen::VectorXd _couplingForce;
-  std::vector<std::pair<model::ElementFace, double>> _couplingPressures;
+  CouplingLoads _coupling;
   SolverState _state;
   SolverState _trial;
   double _dt = 0.0;
