@@ -66,11 +66,15 @@ void runTimeStep(const model::Model &model, std::size_t s, analysis::SolverState
   const model::Step &step = model.steps[s];
   analysis::StructureSolver solver(model, s, hasState ? &state : nullptr, &std::cout);
   const bool nonlinear = solver.system().kinematics() == fe::Kinematics::TotalLagrangian;
-  std::printf("step %zu (%s): %s%s, %s, %d dofs, period %g, first increment %g%s\n", s + 1,
-              step.where.str().c_str(), procedureName(step),
-              solver.dynamic() ? (" HHT alpha " + std::to_string(step.alpha)).c_str() : "",
+  char hht[64] = "";
+  if (solver.dynamic()) {
+    std::snprintf(hht, sizeof hht, " HHT alpha %g", step.alpha);
+  }
+  std::printf("step %zu (%s): %s%s, %s, %d dofs (%d free), period %g, first increment %g%s\n",
+              s + 1, step.where.str().c_str(), procedureName(step), hht,
               nonlinear ? "NLGEOM (total Lagrangian, St. Venant-Kirchhoff)" : "small strain",
-              solver.system().dofCount(), step.incrementation.period, step.incrementation.initial,
+              solver.system().dofCount(), solver.freeDofCount(), step.incrementation.period,
+              step.incrementation.initial,
               step.incrementation.direct ? " (DIRECT)" : "");
   const auto start = std::chrono::steady_clock::now();
   int iterations = 0;

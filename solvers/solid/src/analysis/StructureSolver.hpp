@@ -97,6 +97,8 @@ public:
   bool finished() const;
   const SolverState &state() const { return _state; }
   const StructuralSystem &system() const { return _system; }
+  /// Dofs not prescribed by a *BOUNDARY in force: the size of the systems solved.
+  int freeDofCount() const { return _matrix->size(); }
   /// Reaction forces f_int - f_ext at the prescribed dofs of the current state, 0 elsewhere.
   Eigen::VectorXd reactions() const;
   /// Newton iterations of the last solve().
