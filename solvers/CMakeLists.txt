@@ -2,3 +2,4 @@
 # The solvers of the project. They never include the coupling library (checked by
 # ../shared/tools/check-layers.py); adapters/ is where solvers and libcouplet meet.
 add_subdirectory(solid)
+add_subdirectory(fluid)

@@ -24,6 +24,15 @@ function(couplet_add_solid_test)
   couplet_add_unit_test(${ARGN} LIBRARY couplet_solid)
 endfunction()
 
+# couplet_add_fluid_test(NAME <name> SOURCES <files...>): unit tests of the fluid solver,
+# linked against couplet_fluid only; COUPLET_FLUID_TEST_DATA is tests/unit/fluid/data.
+function(couplet_add_fluid_test)
+  couplet_add_unit_test(${ARGN} LIBRARY couplet_fluid)
+  cmake_parse_arguments(ARG "" "NAME" "" ${ARGN})
+  target_compile_definitions(${ARG_NAME} PRIVATE
+                             COUPLET_FLUID_TEST_DATA="${PROJECT_SOURCE_DIR}/tests/unit/fluid/data")
+endfunction()
+
 file(GLOB unit_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/*)
 foreach(dir ${unit_dirs})
   if(EXISTS ${dir}/CMakeLists.txt)

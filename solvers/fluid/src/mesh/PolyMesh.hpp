@@ -30,8 +30,10 @@ struct Patch {
 ///   storage; the face normal (right-hand rule) points out of the owner cell;
 /// - internal faces first (0 .. internalFaceCount() - 1), each with owner < neighbour,
 ///   in upper-triangular order (sorted by owner, then by neighbour); then the boundary
-///   faces, grouped patch by patch in the order of patches();
-/// - every cell is the set of faces that name it as owner or neighbour.
+///   faces, grouped patch by patch in the order of patches(); patches have distinct
+///   names, are contiguous and cover exactly the boundary faces;
+/// - every cell is the set of faces that name it as owner or neighbour; cells are numbered
+///   0 .. cellCount() - 1 without gaps and each has at least 4 faces.
 ///
 /// The constructor checks these invariants and throws FluidError naming the broken one.
 /// Geometry (face centres and area vectors, cell centres and volumes) is computed from the
@@ -66,15 +68,17 @@ public:
   /// @throws FluidError listing the patch names when there is no patch @p name.
   const Patch &patch(const std::string &name) const;
 
-  /// Geometry (see PolyMeshGeometry for the decomposition used).
+  /// Geometry, as OpenFOAM computes it (see PolyMeshGeometry for the decomposition).
   const std::vector<Eigen::Vector3d> &faceCentres() const { return _faceCentres; }
   /// Area vectors S_f: normal to the face, pointing out of the owner, |S_f| = area.
   const std::vector<Eigen::Vector3d> &faceAreas() const { return _faceAreas; }
   const std::vector<Eigen::Vector3d> &cellCentres() const { return _cellCentres; }
   const std::vector<double> &cellVolumes() const { return _cellVolumes; }
 
-  /// New point coordinates (same topology); the geometry is recomputed.
-  /// @throws FluidError when a cell turns inside out (non-positive volume), naming it.
+  /// New point coordinates (same topology, same number of points); the geometry is
+  /// recomputed.
+  /// @throws FluidError when the count differs, or a cell turns inside out (non-positive
+  ///         volume) or a face collapses, naming it; the mesh is then left unchanged.
   void movePoints(std::vector<Eigen::Vector3d> points);
 
 private:

@@ -1,0 +1,2 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
+couplet_add_fluid_test(NAME test-fluid-mesh SOURCES PolyMeshTest.cpp PolyMeshErrorTest.cpp)
