@@ -1,0 +1,8 @@
+list(APPEND COUPLET_FLUID_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/GmshElementType.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/GmshFileReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/GmshFormat22.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/GmshFormat41.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/GmshInput.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/GmshMeshReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/GmshPolyMeshBuilder.cpp)

@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// Messages of the Gmsh reader: each names the file, the line or byte offset where there is
+// one, what is wrong and the fix.
+#include "GmshTestSupport.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <regex>
+#include <string>
+
+namespace couplet::fluid::meshio {
+namespace {
+
+using testing::gmshData;
+using testing::gmshError;
+
+/// Success when @p message contains @p part; the message is printed otherwise.
+::testing::AssertionResult contains(const std::string &message, const std::string &part)
+{
+  if (message.find(part) != std::string::npos)
+    return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << part << "' is not in: " << message;
+}
+
+/// The line of the first element block of $Elements in a 4.1 ASCII file.
+int firstBlockLine(const std::string &name)
+{
+  std::ifstream in(gmshData(name));
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n)
+    if (line == "$Elements")
+      return n + 2;
+  return -1;
+}
+
+TEST(GmshReaderError, SecondOrderAscii)
+{
+  // the first block of the second-order mesh: 6-node triangles of a physical surface
+  const std::string m = gmshError("cube_order2.msh");
+  EXPECT_TRUE(contains(m, "cube_order2.msh:" + std::to_string(firstBlockLine("cube_order2.msh")) +
+                           ": unsupported 6-node second-order triangle (type 9)"));
+  EXPECT_TRUE(contains(m, "Mesh.ElementOrder = 1;"));
+  EXPECT_TRUE(contains(m, "$Elements"));
+}
+
+TEST(GmshReaderError, SecondOrderBinary)
+{
+  const std::string m = gmshError("cube_order2_22bin.msh");
+  EXPECT_TRUE(contains(m, "cube_order2_22bin.msh: byte "));
+  EXPECT_TRUE(contains(m, "second-order"));
+  EXPECT_TRUE(contains(m, "Mesh.ElementOrder = 1;"));
+}
+
+TEST(GmshReaderError, BoundaryFaceWithoutGroup)
+{
+  const std::string m = gmshError("cube_nogroup.msh");
+  EXPECT_TRUE(contains(m, "cube_nogroup.msh: "));
+  EXPECT_TRUE(contains(m, " boundary face(s) are in no physical surface, e.g. the face at ("));
+  EXPECT_TRUE(contains(m, "Physical Surface(\"walls\", 3) = {1, 2};"));
+  // the example face lies on z = 1, the surface left out of the groups
+  EXPECT_TRUE(std::regex_search(m, std::regex("at \\([-0-9.e]+ [-0-9.e]+ 1\\) \\("))) << m;
+}
+
+TEST(GmshReaderError, TruncatedAscii)
+{
+  const std::string m = gmshError("cube_truncated.msh");
+  EXPECT_TRUE(contains(m, "cube_truncated.msh:701: the file ends where"));
+  EXPECT_TRUE(contains(m, "truncated"));
+  EXPECT_TRUE(contains(m, "(in $Elements)"));
+}
+
+TEST(GmshReaderError, TruncatedBinary)
+{
+  const std::string m = gmshError("cube_truncated_bin.msh");
+  EXPECT_TRUE(contains(m, "cube_truncated_bin.msh: byte "));
+  EXPECT_TRUE(contains(m, "truncated"));
+  EXPECT_TRUE(contains(m, "(in $Nodes)"));
+}
+
+TEST(GmshReaderError, UnknownPatchInTypes)
+{
+  const std::string m = gmshError("channel_41.msh", {{"wall", mesh::PatchType::Wall}});
+  EXPECT_TRUE(contains(m, "patch 'wall'"));
+  EXPECT_TRUE(contains(m, "inlet, outlet, walls, frontAndBack"));
+}
+
+TEST(GmshReaderError, MissingFile)
+{
+  const std::string m = gmshError("no_such.msh");
+  EXPECT_TRUE(contains(m, "cannot open the Gmsh mesh"));
+  EXPECT_TRUE(contains(m, "no_such.msh"));
+}
+
+} // namespace
+} // namespace couplet::fluid::meshio
