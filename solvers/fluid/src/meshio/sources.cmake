@@ -6,3 +6,9 @@ list(APPEND COUPLET_FLUID_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/GmshInput.cpp
   ${CMAKE_CURRENT_LIST_DIR}/GmshMeshReader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/GmshPolyMeshBuilder.cpp)
+list(APPEND COUPLET_FLUID_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/FoamBoundary.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/FoamFile.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/FoamLists.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/FoamPolyMeshReader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/FoamTokenizer.cpp)
