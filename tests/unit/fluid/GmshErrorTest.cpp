@@ -78,6 +78,28 @@ TEST(GmshReaderError, TruncatedBinary)
   EXPECT_TRUE(contains(m, "(in $Nodes)"));
 }
 
+TEST(GmshReaderError, BoundaryElementMatchingNoFace)
+{
+  const std::string m = gmshError("hex_unmatched_22.msh");
+  EXPECT_TRUE(contains(m, "hex_unmatched_22.msh: 1 boundary element(s) in physical surfaces "
+                          "match no face of a 3D cell, e.g. "));
+  EXPECT_TRUE(contains(m, "hex_unmatched_22.msh:36 (element 10 of 'rest')"));
+}
+
+TEST(GmshReaderError, FaceInTwoGroups)
+{
+  const std::string m = gmshError("hex_twogroups_22.msh");
+  EXPECT_TRUE(contains(m, "hex_twogroups_22.msh:36: the face (0 1 0) (0 0 0) (0 0 1) (0 1 1) "
+                          "is in two physical surfaces, 'rest' and 'base'"));
+}
+
+TEST(GmshReaderError, UnnamedGroup)
+{
+  const std::string m = gmshError("hex_unnamed_22.msh");
+  EXPECT_TRUE(contains(m, "hex_unnamed_22.msh:36: physical surface 8 has no name"));
+  EXPECT_TRUE(contains(m, "Physical Surface(\"inlet\", 8) = {...};"));
+}
+
 TEST(GmshReaderError, UnknownPatchInTypes)
 {
   const std::string m = gmshError("channel_41.msh", {{"wall", mesh::PatchType::Wall}});
