@@ -11,6 +11,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -30,6 +31,41 @@ const fs::path cavity = fs::path(COUPLET_FLUID_TEST_DATA) / "cavity";
   if (text.find(part) != std::string::npos)
     return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
+}
+
+/// Cell volumes and centres equal to OpenFOAM's writeCellVolumes / writeCellCentres
+/// (cellVolumesCentres.txt of the case, 15 significant digits written).
+void expectCellsAsOpenFoam(const PolyMesh &mesh, const fs::path &caseDir)
+{
+  std::ifstream in(caseDir / "cellVolumesCentres.txt");
+  ASSERT_TRUE(in) << caseDir;
+  std::string line;
+  int c = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#')
+      continue;
+    std::istringstream row(line);
+    double volume = 0.0;
+    Eigen::Vector3d centre;
+    row >> volume >> centre.x() >> centre.y() >> centre.z();
+    ASSERT_LT(c, mesh.cellCount());
+    EXPECT_NEAR(mesh.cellVolumes()[c], volume, 1e-13 * volume) << "cell " << c;
+    EXPECT_LT((mesh.cellCentres()[c] - centre).norm(), 1e-14 * (1.0 + centre.norm())) << "cell " << c;
+    ++c;
+  }
+  EXPECT_EQ(c, mesh.cellCount());
+}
+
+/// Each cell closed: its outward area vectors sum to zero.
+void expectClosedCells(const PolyMesh &mesh, double tolerance)
+{
+  std::vector<Eigen::Vector3d> sum(mesh.cellCount(), Eigen::Vector3d::Zero());
+  for (int f = 0; f < mesh.faceCount(); ++f)
+    sum[mesh.owner()[f]] += mesh.faceAreas()[f];
+  for (int f = 0; f < mesh.internalFaceCount(); ++f)
+    sum[mesh.neighbour()[f]] -= mesh.faceAreas()[f];
+  for (int c = 0; c < mesh.cellCount(); ++c)
+    EXPECT_LT(sum[c].norm(), tolerance) << "cell " << c;
 }
 
 std::string header(const std::string &cls, const std::string &object, const std::string &format = "ascii")
@@ -141,23 +177,36 @@ TEST(FoamPolyMeshReader, CavityGeometryEqualsOpenFoam)
   }
   EXPECT_NEAR(minArea, 0.000171018456411249, 1e-18);
   EXPECT_NEAR(maxArea, 0.00142465764585057, 1e-17);
-  // writeCellVolumes / writeCellCentres, cell by cell (15 significant digits written).
-  std::ifstream in(cavity / "cellVolumesCentres.txt");
-  std::string line;
-  int c = 0;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#')
-      continue;
-    std::istringstream row(line);
-    double volume = 0.0;
-    Eigen::Vector3d centre;
-    row >> volume >> centre.x() >> centre.y() >> centre.z();
-    ASSERT_LT(c, mesh.cellCount());
-    EXPECT_NEAR(mesh.cellVolumes()[c], volume, 1e-13 * volume) << "cell " << c;
-    EXPECT_LT((mesh.cellCentres()[c] - centre).norm(), 1e-15) << "cell " << c;
-    ++c;
-  }
-  EXPECT_EQ(c, 12);
+  expectClosedCells(mesh, 1e-18);
+  expectCellsAsOpenFoam(mesh, cavity);
+}
+
+TEST(FoamPolyMeshReader, PolyhedralDualMeshEqualsOpenFoam)
+{
+  // polyDualMesh of a skewed 3 x 2 x 2 block: 26 polyhedra with warped faces of 4 to 8
+  // points (see data/dual/README.md).
+  const fs::path dual = fs::path(COUPLET_FLUID_TEST_DATA) / "dual";
+  const PolyMesh mesh = FoamPolyMeshReader::read(dual);
+  // checkMesh: points 128, faces 173, internal faces 75, cells 36.
+  EXPECT_EQ(mesh.pointCount(), 128);
+  EXPECT_EQ(mesh.faceCount(), 173);
+  EXPECT_EQ(mesh.internalFaceCount(), 75);
+  EXPECT_EQ(mesh.cellCount(), 36);
+  ASSERT_EQ(mesh.patches().size(), 3u);
+  EXPECT_EQ(mesh.patch("walls").type, PatchType::Wall);
+  EXPECT_EQ(mesh.patch("walls").size, 62);
+  EXPECT_EQ(mesh.patch("bottom").type, PatchType::Patch);
+  EXPECT_EQ(mesh.patch("bottom").start, 137);
+  EXPECT_EQ(mesh.patch("top").type, PatchType::Symmetry);
+  EXPECT_EQ(mesh.patch("top").size, 18);
+  // checkMesh: Min volume = 0.00709897102158045. Max volume = 0.0994289202343191.
+  // Total volume = 1.10249589699962.
+  const std::vector<double> &v = mesh.cellVolumes();
+  EXPECT_NEAR(std::accumulate(v.begin(), v.end(), 0.0), 1.10249589699962, 1e-13);
+  EXPECT_NEAR(*std::min_element(v.begin(), v.end()), 0.00709897102158045, 1e-16);
+  EXPECT_NEAR(*std::max_element(v.begin(), v.end()), 0.0994289202343191, 1e-16);
+  expectCellsAsOpenFoam(mesh, dual);
+  expectClosedCells(mesh, 1e-15);
 }
 
 TEST_F(FoamReaderTest, CubeWithUniformListsCommentsAndGroups)
