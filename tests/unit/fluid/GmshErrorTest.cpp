@@ -100,6 +100,14 @@ TEST(GmshReaderError, UnnamedGroup)
   EXPECT_TRUE(contains(m, "Physical Surface(\"inlet\", 8) = {...};"));
 }
 
+TEST(GmshReaderError, GroupOnAnInternalFace)
+{
+  const std::string m = gmshError("two_hex_baffle_22.msh");
+  EXPECT_TRUE(contains(m, "two_hex_baffle_22.msh:43: element 13 of 'baffle' lies between two "
+                          "cells, at (1 0 0) (1 1 0) (1 1 1) (1 0 1)"));
+  EXPECT_TRUE(contains(m, "remove the surface from the physical group"));
+}
+
 TEST(GmshReaderError, UnknownPatchInTypes)
 {
   const std::string m = gmshError("channel_41.msh", {{"wall", mesh::PatchType::Wall}});

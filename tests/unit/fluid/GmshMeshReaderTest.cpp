@@ -190,5 +190,20 @@ TEST(GmshReader, NodeTagsWithGapsAndUnusedNodes)
   EXPECT_NEAR(m.cellVolumes()[0], 2.0, 1e-15);
 }
 
+TEST(GmshReader, TwoHexahedraShareOneInternalFace)
+{
+  // "baffle" is named in $PhysicalNames but has no elements: an empty patch
+  const PolyMesh m = readGmshMesh(gmshData("two_hex_22.msh"));
+  EXPECT_EQ(m.cellCount(), 2);
+  ASSERT_EQ(m.internalFaceCount(), 1);
+  EXPECT_EQ(m.owner()[0], 0);
+  EXPECT_EQ(m.neighbour()[0], 1);
+  EXPECT_LT((m.faceAreas()[0] - Eigen::Vector3d(1, 0, 0)).norm(), 1e-15); // out of cell 0
+  ASSERT_EQ(m.patches().size(), 2u);
+  EXPECT_EQ(m.patch("walls").size, 10);
+  EXPECT_EQ(m.patch("baffle").size, 0);
+  EXPECT_EQ(m.patch("baffle").start, 11);
+}
+
 } // namespace
 } // namespace couplet::fluid::meshio

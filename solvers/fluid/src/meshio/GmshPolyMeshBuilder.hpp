@@ -20,7 +20,8 @@ namespace couplet::fluid::meshio {
 ///   a face of two cells is internal, owned by the lower cell with the owner's point order;
 ///   internal faces sorted by owner, then neighbour (upper-triangular order);
 /// - patches: one per 2D physical group (Physical Surface), named after $PhysicalNames,
-///   ordered by physical tag; its faces are the cell faces that match its triangles and
+///   ordered by physical tag (a group named in $PhysicalNames without elements gives an
+///   empty patch); its faces are the cell faces that match its triangles and
 ///   quadrangles, sorted by owner cell, with the cell's (outward) point order.
 /// A 2D case meshed one cell thick (Extrude {...} { Layers{1}; Recombine; }) is read as
 /// any other: its front and back are patches like the others.
