@@ -322,14 +322,26 @@ TEST_F(FoamReaderTest, ParseErrorsNameFileLineAndWhatWasExpected)
   EXPECT_TRUE(contains(errorOf(), file("boundary") + ":22: patch 'rest' has no 'nFaces' entry"));
 }
 
-TEST_F(FoamReaderTest, MeshInvariantsAreCheckedToo)
+TEST_F(FoamReaderTest, PatchRangesNameTheBoundaryLine)
 {
-  // Patches that do not cover the boundary faces: PolyMesh's message, naming the folder.
   auto files = cubeFiles();
   std::string &b = files["boundary"];
   b.replace(b.find("nFaces          5"), 17, "nFaces          4");
   write(files);
-  EXPECT_TRUE(contains(errorOf(), dir.string() + ": the patches cover faces 0..4 but the boundary faces are 0..5"));
+  EXPECT_EQ(errorOf(), file("boundary") + ":29: the patches end at face 5 but there are 6 faces; the last patch's "
+                                          "startFace + nFaces must be the number of faces");
+  files = cubeFiles();
+  files["boundary"].replace(files["boundary"].find("startFace       1;"), 18, "startFace       2;");
+  write(files);
+  EXPECT_EQ(errorOf(), file("boundary") + ":22: patch 'rest' has startFace 2, expected 1 (the previous patch's "
+                                          "startFace + nFaces)");
+}
+
+TEST_F(FoamReaderTest, MeshInvariantsAreCheckedToo)
+{
+  // An owner numbering with a gap: PolyMesh's message, naming the polyMesh folder.
+  EXPECT_EQ(errorWith("owner", header("labelList", "owner") + "6{1}\n"),
+            dir.string() + ": cell 0 has no faces, but cells up to 1 are named: number the cells 0..n-1 without gaps");
 }
 
 } // namespace

@@ -93,7 +93,7 @@ mesh::Patch readPatch(FoamTokenizer &tokens)
 
 } // namespace
 
-std::vector<mesh::Patch> FoamBoundary::read(FoamFile &file)
+std::vector<mesh::Patch> FoamBoundary::read(FoamFile &file, int faceCount, int internalFaceCount)
 {
   FoamTokenizer &tokens = file.tokens();
   int n = -1;
@@ -101,15 +101,28 @@ std::vector<mesh::Patch> FoamBoundary::read(FoamFile &file)
     n = tokens.label("the number of patches");
   tokens.expect('(', "opening the list of patches");
   std::vector<mesh::Patch> patches;
+  int expectedStart = internalFaceCount;
   while (!tokens.peekIs(')')) {
     if (tokens.atEnd())
       tokens.fail(tokens.peek(), "expected ')' closing the list of patches, found end of file");
+    const FoamToken name = tokens.peek();
     patches.push_back(readPatch(tokens));
+    const mesh::Patch &patch = patches.back();
+    if (patch.start != expectedStart)
+      tokens.fail(name, "patch '" + patch.name + "' has startFace " + std::to_string(patch.start) + ", expected " +
+                            std::to_string(expectedStart) +
+                            (patches.size() == 1 ? " (the number of internal faces: boundary faces come after them)"
+                                                 : " (the previous patch's startFace + nFaces)"));
+    expectedStart += patch.size;
   }
   const FoamToken close = tokens.next();
   if (n >= 0 && static_cast<int>(patches.size()) != n)
     tokens.fail(close, "the boundary list says " + std::to_string(n) + " patches but lists " +
                            std::to_string(patches.size()));
+  if (expectedStart != faceCount)
+    tokens.fail(close, "the patches end at face " + std::to_string(expectedStart) + " but there are " +
+                           std::to_string(faceCount) + " faces; the last patch's startFace + nFaces must be the "
+                           "number of faces");
   file.expectEnd("the list of patches");
   return patches;
 }

@@ -14,9 +14,12 @@ namespace couplet::fluid::meshio {
 /// Each patch needs `type`, `nFaces` and `startFace`; `inGroups`, `physicalType` and any
 /// other entry are skipped. Types: patch, wall, empty, symmetryPlane and symmetry; any
 /// other (cyclic, processor, wedge, ...) is refused at file:line with the supported list.
+/// The patches must follow one another from the first boundary face to the last, checked
+/// here so that the message names the patch's line.
 class FoamBoundary final {
 public:
-  static std::vector<mesh::Patch> read(FoamFile &file);
+  /// @param faceCount, internalFaceCount of the faces and neighbour files
+  static std::vector<mesh::Patch> read(FoamFile &file, int faceCount, int internalFaceCount);
 };
 
 } // namespace couplet::fluid::meshio

@@ -90,7 +90,7 @@ mesh::PolyMesh FoamPolyMeshReader::read(const fs::path &directory)
 
   FoamFile boundaryFile = open("boundary");
   expectClass(boundaryFile, {"polyBoundaryMesh"});
-  std::vector<mesh::Patch> patches = FoamBoundary::read(boundaryFile);
+  std::vector<mesh::Patch> patches = FoamBoundary::read(boundaryFile, faceCount, static_cast<int>(neighbour.size()));
 
   return mesh::PolyMesh(std::move(points), std::move(offsets), std::move(facePoints), std::move(owner),
                         std::move(neighbour), std::move(patches), name);
