@@ -3,6 +3,8 @@
 // (data/cavity, see its README) against checkMesh and writeCellVolumes/writeCellCentres;
 // the list forms (faceCompactList, N{v}, lists without a size, comments); and the errors,
 // each with its file:line.
+#include "PolyMeshTestSupport.hpp"
+
 #include "meshio/FoamPolyMeshReader.hpp"
 #include "mesh/PolyMesh.hpp"
 #include "util/FluidError.hpp"
@@ -23,6 +25,7 @@ namespace {
 namespace fs = std::filesystem;
 using mesh::PatchType;
 using mesh::PolyMesh;
+using mesh::testing::expectClosedCells;
 
 const fs::path cavity = fs::path(COUPLET_FLUID_TEST_DATA) / "cavity";
 
@@ -54,18 +57,6 @@ void expectCellsAsOpenFoam(const PolyMesh &mesh, const fs::path &caseDir)
     ++c;
   }
   EXPECT_EQ(c, mesh.cellCount());
-}
-
-/// Each cell closed: its outward area vectors sum to zero.
-void expectClosedCells(const PolyMesh &mesh, double tolerance)
-{
-  std::vector<Eigen::Vector3d> sum(mesh.cellCount(), Eigen::Vector3d::Zero());
-  for (int f = 0; f < mesh.faceCount(); ++f)
-    sum[mesh.owner()[f]] += mesh.faceAreas()[f];
-  for (int f = 0; f < mesh.internalFaceCount(); ++f)
-    sum[mesh.neighbour()[f]] -= mesh.faceAreas()[f];
-  for (int c = 0; c < mesh.cellCount(); ++c)
-    EXPECT_LT(sum[c].norm(), tolerance) << "cell " << c;
 }
 
 std::string header(const std::string &cls, const std::string &object, const std::string &format = "ascii")

@@ -3,6 +3,7 @@
 // cell thick (hexahedra and prisms) and a mixed cube (hexahedra, pyramids, tetrahedra),
 // each in format 2.2 ASCII, 4.1 ASCII and 4.1 binary; one hand-written hexahedron.
 #include "GmshTestSupport.hpp"
+#include "PolyMeshTestSupport.hpp"
 
 #include <gtest/gtest.h>
 
@@ -102,20 +103,12 @@ TEST_P(GmshCase, ClosedCellsAndVolume)
 {
   const Expected &x = GetParam();
   const PolyMesh m = read(x.name, "22");
-  std::vector<Eigen::Vector3d> sum(static_cast<std::size_t>(m.cellCount()),
-                                   Eigen::Vector3d::Zero());
-  for (int f = 0; f < m.faceCount(); ++f) {
-    sum[m.owner()[f]] += m.faceAreas()[f];
-    if (f < m.internalFaceCount())
-      sum[m.neighbour()[f]] -= m.faceAreas()[f];
-  }
-  double worst = 0, volume = 0;
+  double volume = 0;
   for (int c = 0; c < m.cellCount(); ++c) {
-    worst = std::max(worst, sum[c].norm());
     EXPECT_GT(m.cellVolumes()[c], 0) << "cell " << c;
     volume += m.cellVolumes()[c];
   }
-  EXPECT_LT(worst, 1e-14);
+  EXPECT_LT(mesh::testing::largestClosureError(m), 1e-14);
   EXPECT_NEAR(volume, x.volume, 1e-12);
 }
 

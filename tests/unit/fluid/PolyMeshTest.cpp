@@ -17,21 +17,10 @@ namespace couplet::fluid::mesh {
 namespace {
 
 using testing::block;
+using testing::expectClosedCells;
 using testing::fromCells;
 using testing::hexFaces;
 using testing::unitCubePoints;
-
-/// Sum over each cell of its outward area vectors: zero for a closed cell.
-void expectClosedCells(const PolyMesh &mesh, double tolerance)
-{
-  std::vector<Eigen::Vector3d> sum(mesh.cellCount(), Eigen::Vector3d::Zero());
-  for (int f = 0; f < mesh.faceCount(); ++f)
-    sum[mesh.owner()[f]] += mesh.faceAreas()[f];
-  for (int f = 0; f < mesh.internalFaceCount(); ++f)
-    sum[mesh.neighbour()[f]] -= mesh.faceAreas()[f];
-  for (int c = 0; c < mesh.cellCount(); ++c)
-    EXPECT_LT(sum[c].norm(), tolerance) << "cell " << c;
-}
 
 /// Volume by the divergence theorem, V = 1/3 sum x_f . S_f (exact for the pyramid
 /// decomposition of a closed cell, whatever the apex).

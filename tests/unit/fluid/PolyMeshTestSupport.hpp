@@ -5,6 +5,8 @@
 #pragma once
 #include "mesh/PolyMesh.hpp"
 
+#include <gtest/gtest.h>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -14,6 +16,31 @@
 #include <vector>
 
 namespace couplet::fluid::mesh::testing {
+
+/// The largest norm over the cells of the sum of their outward area vectors (zero for
+/// closed cells, to round-off).
+inline double largestClosureError(const PolyMesh &mesh)
+{
+  std::vector<Eigen::Vector3d> sum(static_cast<std::size_t>(mesh.cellCount()),
+                                   Eigen::Vector3d::Zero());
+  for (int f = 0; f < mesh.faceCount(); ++f) {
+    sum[static_cast<std::size_t>(mesh.owner()[f])] += mesh.faceAreas()[f];
+  }
+  for (int f = 0; f < mesh.internalFaceCount(); ++f) {
+    sum[static_cast<std::size_t>(mesh.neighbour()[f])] -= mesh.faceAreas()[f];
+  }
+  double worst = 0.0;
+  for (const Eigen::Vector3d &s : sum) {
+    worst = std::max(worst, s.norm());
+  }
+  return worst;
+}
+
+/// Every cell closed: its outward area vectors sum to zero within @p tolerance.
+inline void expectClosedCells(const PolyMesh &mesh, double tolerance)
+{
+  EXPECT_LT(largestClosureError(mesh), tolerance) << mesh.source();
+}
 
 using Loop = std::vector<int>;
 using Cell = std::vector<Loop>;
