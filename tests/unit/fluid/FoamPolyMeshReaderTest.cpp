@@ -274,7 +274,7 @@ TEST_F(FoamReaderTest, CompressedFilesAreRefused)
   write(files);
   fs::rename(dir / "points", dir / "points.gz");
   EXPECT_TRUE(contains(errorOf(), file("points") + ": only the compressed points.gz exists; uncompress it"));
-  write({{"points", std::string("\x1f\x8b\x08\x00 not really gzip", 22)}});
+  write({{"points", std::string("\x1f\x8b\x08\x00 not really gzip", 20)}});
   EXPECT_TRUE(contains(errorOf(), file("points") + ": the file is gzip-compressed"));
 }
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <regex>
+#include <sstream>
 #include <string>
 
 namespace couplet::fluid::meshio {
@@ -59,7 +59,13 @@ TEST(GmshReaderError, BoundaryFaceWithoutGroup)
   EXPECT_TRUE(contains(m, " boundary face(s) are in no physical surface, e.g. the face at ("));
   EXPECT_TRUE(contains(m, "Physical Surface(\"walls\", 3) = {1, 2};"));
   // the example face lies on z = 1, the surface left out of the groups
-  EXPECT_TRUE(std::regex_search(m, std::regex("at \\([-0-9.e]+ [-0-9.e]+ 1\\) \\("))) << m;
+  // (no std::regex: GCC 12 warns inside it in the sanitizer build)
+  const std::size_t at = m.find("at (");
+  ASSERT_NE(at, std::string::npos) << m;
+  std::istringstream point(m.substr(at + 4));
+  double x = 0, y = 0, z = 0;
+  point >> x >> y >> z;
+  EXPECT_TRUE(point && z == 1.0 && point.get() == ')') << m;
 }
 
 TEST(GmshReaderError, TruncatedAscii)
