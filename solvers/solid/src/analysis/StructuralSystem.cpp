@@ -96,30 +96,19 @@ void StructuralSystem::assembleMass(fe::SparseSystem &mass, fe::MassIntegration 
 Eigen::VectorXd StructuralSystem::externalForce(const fe::ActiveConditions &conditions,
                                                 const Eigen::VectorXd &u) const
 {
+  Eigen::VectorXd f = deadLoad(conditions);
+  addFollowerLoad(conditions, u, f);
+  return f;
+}
+
+Eigen::VectorXd StructuralSystem::deadLoad(const fe::ActiveConditions &conditions) const
+{
   Eigen::VectorXd f = Eigen::VectorXd::Zero(dofCount());
   for (const auto &[dof, value] : conditions.concentrated) {
     f(dof) += value;
   }
-  auto scatter = [&](std::size_t i, const Eigen::VectorXd &fe) {
-    const std::vector<int> &dofs = _elementDofs[i];
-    for (std::size_t a = 0; a < dofs.size(); ++a) {
-      f(dofs[a]) += fe(static_cast<Eigen::Index>(a));
-    }
-  };
-  const bool follower = _kinematics == fe::Kinematics::TotalLagrangian;
-  for (const auto &[key, p] : conditions.pressure) {
-    const std::size_t i = _model.elementIndex.at(key.first);
-    const model::Element &e = _model.elements[i];
-    element::NodeCoordinates x = fe::elementCoordinates(_model, e);
-    if (follower) {
-      const std::vector<int> &dofs = _elementDofs[i];
-      for (Eigen::Index a = 0; a < x.rows(); ++a) {
-        for (int c = 0; c < 3; ++c) {
-          x(a, c) += u(dofs[static_cast<std::size_t>(3 * a + c)]);
-        }
-      }
-    }
-    scatter(i, fe::ElementLoads::pressure({e.type, e.id}, key.second, x, p));
+  if (_kinematics == fe::Kinematics::Linear) {
+    addPressure(conditions, nullptr, f);
   }
   for (const auto &[id, load] : conditions.gravity) {
     const std::size_t i = _model.elementIndex.at(id);
@@ -132,9 +121,46 @@ Eigen::VectorXd StructuralSystem::externalForce(const fe::ActiveConditions &cond
                            " has no *DENSITY; add after *ELASTIC, e.g.\n*DENSITY\n7.85e-9");
     }
     scatter(i, fe::ElementLoads::bodyForce({e.type, e.id}, fe::elementCoordinates(_model, e),
-                                           *material.density * load.second));
+                                           *material.density * load.second),
+            f);
   }
   return f;
+}
+
+void StructuralSystem::addFollowerLoad(const fe::ActiveConditions &conditions,
+                                       const Eigen::VectorXd &u, Eigen::VectorXd &f) const
+{
+  if (_kinematics == fe::Kinematics::TotalLagrangian) {
+    addPressure(conditions, &u, f);
+  }
+}
+
+void StructuralSystem::addPressure(const fe::ActiveConditions &conditions,
+                                   const Eigen::VectorXd *u, Eigen::VectorXd &f) const
+{
+  for (const auto &[key, p] : conditions.pressure) {
+    const std::size_t i = _model.elementIndex.at(key.first);
+    const model::Element &e = _model.elements[i];
+    element::NodeCoordinates x = fe::elementCoordinates(_model, e);
+    if (u != nullptr) { // on the current configuration
+      const std::vector<int> &dofs = _elementDofs[i];
+      for (Eigen::Index a = 0; a < x.rows(); ++a) {
+        for (int c = 0; c < 3; ++c) {
+          x(a, c) += (*u)(dofs[static_cast<std::size_t>(3 * a + c)]);
+        }
+      }
+    }
+    scatter(i, fe::ElementLoads::pressure({e.type, e.id}, key.second, x, p), f);
+  }
+}
+
+void StructuralSystem::scatter(std::size_t element, const Eigen::VectorXd &fe,
+                               Eigen::VectorXd &f) const
+{
+  const std::vector<int> &dofs = _elementDofs[element];
+  for (std::size_t a = 0; a < dofs.size(); ++a) {
+    f(dofs[a]) += fe(static_cast<Eigen::Index>(a));
+  }
 }
 
 } // namespace couplet::solid::analysis

@@ -52,7 +52,19 @@ public:
   Eigen::VectorXd externalForce(const fe::ActiveConditions &conditions,
                                 const Eigen::VectorXd &u) const;
 
+  /// The part of externalForce() that does not depend on u (concentrated loads, gravity,
+  /// and pressure under small strain): computed once per step by the solver.
+  Eigen::VectorXd deadLoad(const fe::ActiveConditions &conditions) const;
+  /// Adds the part that follows the deformation (pressure under TotalLagrangian) at @p u.
+  void addFollowerLoad(const fe::ActiveConditions &conditions, const Eigen::VectorXd &u,
+                       Eigen::VectorXd &f) const;
+
 private:
+  /// Pressure loads into f, on the reference configuration (u null) or at X + u.
+  void addPressure(const fe::ActiveConditions &conditions, const Eigen::VectorXd *u,
+                   Eigen::VectorXd &f) const;
+  void scatter(std::size_t element, const Eigen::VectorXd &fe, Eigen::VectorXd &f) const;
+
   const model::Model &_model;
   fe::DofMap _dofs;
   fe::Kinematics _kinematics;

@@ -51,6 +51,9 @@ StructureSolver::StructureSolver(const model::Model &model, std::size_t step,
   if (step > 0) {
     _previous = fe::ActiveConditions::of(model, dofs, step - 1);
   }
+  // Dead loads once per step; only follower pressure is evaluated per Newton iteration.
+  _currentDeadLoad = _system.deadLoad(_current);
+  _previousDeadLoad = _system.deadLoad(_previous);
   if (previous != nullptr) {
     _state = *previous;
   } else {
@@ -108,10 +111,13 @@ void StructureSolver::preSolve(double dt)
 
 Eigen::VectorXd StructureSolver::externalForceAt(double stepTime, const Eigen::VectorXd &u) const
 {
-  Eigen::VectorXd f = _system.externalForce(_current, u);
+  Eigen::VectorXd f = _currentDeadLoad;
+  _system.addFollowerLoad(_current, u, f);
   if (!_dynamic && _stepIndex > 0) {
     const double lambda = stepTime / _step.incrementation.period;
-    f = lambda * f + (1.0 - lambda) * _system.externalForce(_previous, u);
+    Eigen::VectorXd start = _previousDeadLoad;
+    _system.addFollowerLoad(_previous, u, start);
+    f = lambda * f + (1.0 - lambda) * start;
   } else if (!_dynamic) {
     f *= stepTime / _step.incrementation.period;
   }

@@ -120,6 +120,8 @@ private:
   double _alpha = 0.0, _beta = 0.25, _gamma = 0.5;
   fe::ActiveConditions _current;
   fe::ActiveConditions _previous; ///< ramp start for statics
+  Eigen::VectorXd _currentDeadLoad;  ///< StructuralSystem::deadLoad(_current)
+  Eigen::VectorXd _previousDeadLoad; ///< StructuralSystem::deadLoad(_previous)
   Eigen::VectorXd _startDisplacement; ///< at the start of the step (prescribed ramp)
   std::vector<bool> _free;
   std::unique_ptr<fe::SparseSystem> _matrix;
