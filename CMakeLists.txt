@@ -32,8 +32,8 @@ find_package(LibXml2 REQUIRED)
 find_package(nanoflann REQUIRED)
 
 add_subdirectory(coupling-library)
-add_subdirectory(adapters)
 add_subdirectory(solvers)
+add_subdirectory(adapters)
 
 if(COUPLET_BUILD_TESTS OR COUPLET_BUILD_BENCHMARKS)
   add_subdirectory(tests/support)

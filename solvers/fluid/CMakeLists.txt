@@ -20,9 +20,7 @@ find_package(yaml-cpp 0.6 REQUIRED)
 target_link_libraries(couplet_fluid PUBLIC couplet_solver_common Eigen3::Eigen PRIVATE yaml-cpp nanoflann::nanoflann)
 set_target_properties(couplet_fluid PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-add_executable(couplet-fluid app/main.cpp)
-target_link_libraries(couplet-fluid PRIVATE couplet_fluid)
-install(TARGETS couplet-fluid RUNTIME DESTINATION bin)
-
+# The executable couplet-fluid (standalone, or coupled with --adapter) is built in
+# adapters/fluid: it calls run::standalone without --adapter.
 add_executable(couplet-fluid-case-doc src/config/CaseDocMain.cpp)
 target_link_libraries(couplet-fluid-case-doc PRIVATE couplet_fluid)

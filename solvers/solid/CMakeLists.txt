@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
 # couplet_solid: the finite-element structure solver as a library (no dependency on the
-# coupling library); couplet-solid: the executable (`couplet-solid JOB.inp`, like `ccx JOB`).
+# coupling library). The executable couplet-solid (`couplet-solid JOB.inp`, like `ccx JOB`, or
+# coupled with --adapter) is built in adapters/solid: it runs job::standalone without --adapter.
 # Each module folder under src/ lists its sources in sources.cmake.
 set(COUPLET_SOLID_SOURCES "")
 file(GLOB solid_modules LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/src/*)
@@ -19,7 +20,3 @@ target_include_directories(couplet_solid SYSTEM PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(couplet_solid PUBLIC couplet_solver_common Eigen3::Eigen ${CHOLMOD_LIBRARY}
                       ${SUITESPARSECONFIG_LIBRARY})
 set_target_properties(couplet_solid PROPERTIES POSITION_INDEPENDENT_CODE ON)
-
-add_executable(couplet-solid app/main.cpp)
-target_link_libraries(couplet-solid PRIVATE couplet_solid)
-install(TARGETS couplet-solid RUNTIME DESTINATION bin)

@@ -1,13 +1,17 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include "config/CaseMeshCheck.hpp"
 
-#include "config/Suggest.hpp"
+#include "common/Suggest.hpp"
 
 #include <map>
 #include <string>
 #include <vector>
 
 namespace couplet::fluid::config {
+
+using couplet::common::didYouMean;
+using couplet::common::joinNames;
+using couplet::common::suggest;
 namespace {
 
 using mesh::PatchType;

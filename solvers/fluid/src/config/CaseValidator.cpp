@@ -2,13 +2,17 @@
 #include "config/CaseValidator.hpp"
 
 #include "config/CaseNode.hpp"
-#include "config/Suggest.hpp"
+#include "common/Suggest.hpp"
 
 #include <cmath>
 #include <set>
 #include <sstream>
 
 namespace couplet::fluid::config {
+
+using couplet::common::didYouMean;
+using couplet::common::joinNames;
+using couplet::common::suggest;
 namespace {
 
 /// Where a value is: its dotted path and the line of its key.

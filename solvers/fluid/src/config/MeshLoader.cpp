@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include "config/MeshLoader.hpp"
 
-#include "config/Suggest.hpp"
+#include "common/Suggest.hpp"
 #include "meshio/FoamPolyMeshReader.hpp"
 #include "meshio/GmshFileReader.hpp"
 #include "meshio/GmshPolyMeshBuilder.hpp"
@@ -10,6 +10,10 @@
 #include <filesystem>
 
 namespace couplet::fluid::config {
+
+using couplet::common::didYouMean;
+using couplet::common::joinNames;
+using couplet::common::suggest;
 namespace {
 
 namespace fs = std::filesystem;

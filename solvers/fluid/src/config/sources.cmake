@@ -5,5 +5,4 @@ list(APPEND COUPLET_FLUID_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/CaseReference.cpp
   ${CMAKE_CURRENT_LIST_DIR}/CaseSchema.cpp
   ${CMAKE_CURRENT_LIST_DIR}/CaseValidator.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/MeshLoader.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/Suggest.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/MeshLoader.cpp)

@@ -133,7 +133,7 @@ int FluidRun::run()
   return _steps;
 }
 
-void FluidRun::step(double dt)
+void FluidRun::step(double dt, bool output)
 {
   _solver->preSolve(dt);
   _solver->solve();
@@ -143,6 +143,10 @@ void FluidRun::step(double dt)
   _wallSeconds += r.wallSeconds;
   _motionSeconds += r.motionSeconds;
   _pressureIterations += r.pressureIterations;
+  if (!output) {
+    progress();
+    return;
+  }
   writeOutput();
   if (_solver->time() >= _nextRestart - 1e-9 * _config.time.step) {
     writeRestart();

@@ -45,7 +45,9 @@ public:
   /// Runs from the start time to the end time; returns the number of steps.
   int run();
   /// One time step of size dt (solver hooks, then writeOutput and the progress line).
-  void step(double dt);
+  /// @p output false: only the hooks and the progress line (a coupling adapter writes
+  /// the output once a window is accepted, and no restart files).
+  void step(double dt, bool output = true);
   /// Forces of every group at the current time (once per time); the VTU frame when its
   /// interval is due, or when @p final (the end of the run) and not yet written.
   void writeOutput(bool final = false);

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-#include "config/Suggest.hpp"
+#include "common/Suggest.hpp"
 
 #include <algorithm>
 #include <cctype>
 
-namespace couplet::fluid::config {
+namespace couplet::common {
 
 std::size_t editDistance(const std::string &a, const std::string &b)
 {
@@ -82,4 +82,4 @@ std::string joinNames(const std::vector<std::string> &items)
   return text;
 }
 
-} // namespace couplet::fluid::config
+} // namespace couplet::common

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace couplet::fluid::config {
+namespace couplet::common {
 
 /// Edit distance between two strings (Levenshtein plus transposition of neighbours).
 std::size_t editDistance(const std::string &a, const std::string &b);
@@ -24,4 +24,4 @@ std::string suggest(const std::string &word, const std::vector<std::string> &can
 /// "a, b, c" (each item as given) for messages; "(none)" for an empty list.
 std::string joinNames(const std::vector<std::string> &items);
 
-} // namespace couplet::fluid::config
+} // namespace couplet::common

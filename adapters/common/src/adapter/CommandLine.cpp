@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#include "adapter/CommandLine.hpp"
+
+#include "adapter/AdapterError.hpp"
+
+#include <algorithm>
+
+namespace couplet::adapter {
+
+std::optional<CommandLine> CommandLine::parse(const std::vector<std::string> &args)
+{
+  if (std::find(args.begin(), args.end(), "--adapter") == args.end()) {
+    if (std::find(args.begin(), args.end(), "--config") != args.end())
+      throw AdapterError("--config replaces the coupling configuration of an adapter file; it needs --adapter "
+                         "ADAPTER.yml");
+    return std::nullopt;
+  }
+  CommandLine c;
+  if (args.empty() || args[0].rfind("--", 0) == 0)
+    throw AdapterError("the solver's input comes first: INPUT --adapter ADAPTER.yml [--config COUPLING.xml]");
+  c.input = args[0];
+  for (std::size_t i = 1; i < args.size(); ++i) {
+    const std::string &a = args[i];
+    if ((a != "--adapter" && a != "--config") || i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
+      throw AdapterError(a == "--adapter" || a == "--config"
+                             ? a + " needs a file: INPUT --adapter ADAPTER.yml [--config COUPLING.xml]"
+                             : "unexpected argument '" + a + "' with --adapter: INPUT --adapter ADAPTER.yml "
+                                                               "[--config COUPLING.xml]");
+    (a == "--adapter" ? c.adapterFile : c.couplingConfig.emplace()) = args[++i];
+  }
+  return c;
+}
+
+} // namespace couplet::adapter

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace couplet::adapter {
+
+/// `SOLVER INPUT --adapter ADAPTER.yml [--config COUPLING.xml]`: the coupled form of a
+/// solver's command line.
+struct CommandLine {
+  std::string input;
+  std::string adapterFile;
+  std::optional<std::string> couplingConfig;
+
+  /// The coupled command line in @p args (without the program name), or nothing when
+  /// @p args has no --adapter (the solver runs standalone).
+  /// @throws AdapterError for --adapter or --config without a file, or anything else
+  ///         after them.
+  static std::optional<CommandLine> parse(const std::vector<std::string> &args);
+};
+
+} // namespace couplet::adapter

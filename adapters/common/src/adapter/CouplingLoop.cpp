@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#include "adapter/CouplingLoop.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ostream>
+
+namespace couplet::adapter {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Adds the wall time of a scope to a total.
+class Stopwatch {
+public:
+  explicit Stopwatch(double &total) : _total(total), _start(Clock::now()) {}
+  ~Stopwatch() { _total += std::chrono::duration<double>(Clock::now() - _start).count(); }
+  Stopwatch(const Stopwatch &) = delete;
+  Stopwatch &operator=(const Stopwatch &) = delete;
+
+private:
+  double &_total;
+  Clock::time_point _start;
+};
+
+std::string line(const char *fmt, double a, double b = 0.0, double c = 0.0)
+{
+  char buffer[256];
+  std::snprintf(buffer, sizeof buffer, fmt, a, b, c);
+  return buffer;
+}
+
+} // namespace
+
+int CouplingLoop::run(const AdapterConfig &config, CoupledSolver &solver, std::ostream &log)
+{
+  const auto start = Clock::now();
+  double solve = 0.0, data = 0.0, coupling = 0.0;
+  log << "adapter: participant " << config.participant << ", coupling configuration " << config.couplingConfig
+      << "\n";
+  Participant participant(config.participant, config.couplingConfig, 0, 1);
+  {
+    Stopwatch w(data);
+    solver.defineMeshes(participant);
+    if (participant.requiresInitialData())
+      solver.writeData(participant);
+  }
+  {
+    Stopwatch w(coupling);
+    participant.initialize();
+  }
+  int windows = 0, iterations = 0, steps = 0, totalIterations = 0, maxIterations = 0;
+  double windowStart = std::chrono::duration<double>(Clock::now() - start).count();
+  while (participant.isCouplingOngoing()) {
+    if (participant.requiresWritingCheckpoint()) {
+      Stopwatch w(data);
+      solver.saveCheckpoint();
+    }
+    const double dt = std::min(solver.timeStep(), participant.getMaxTimeStepSize());
+    {
+      Stopwatch w(data);
+      solver.readData(participant, dt);
+    }
+    {
+      Stopwatch w(solve);
+      solver.step(dt);
+      ++steps;
+    }
+    {
+      Stopwatch w(data);
+      solver.writeData(participant);
+    }
+    {
+      Stopwatch w(coupling);
+      participant.advance(dt);
+    }
+    const bool repeat = participant.requiresReadingCheckpoint();
+    const bool complete = participant.isTimeWindowComplete();
+    if (repeat || complete)
+      ++iterations; // the window's end was reached once more
+    if (repeat) {
+      Stopwatch w(data);
+      solver.restoreCheckpoint();
+      continue;
+    }
+    if (!complete)
+      continue;
+    ++windows;
+    totalIterations += iterations;
+    maxIterations = std::max(maxIterations, iterations);
+    {
+      Stopwatch w(solve);
+      solver.windowComplete();
+    }
+    const double now = std::chrono::duration<double>(Clock::now() - start).count();
+    log << "adapter: window " << windows << line("  t %.6g  iterations %.0f  %.3f s", solver.time(), iterations,
+                                                 now - windowStart)
+        << "\n";
+    log.flush();
+    windowStart = now;
+    iterations = 0;
+  }
+  {
+    Stopwatch w(solve);
+    solver.finish();
+  }
+  {
+    Stopwatch w(coupling);
+    participant.finalize();
+  }
+  const double total = std::chrono::duration<double>(Clock::now() - start).count();
+  log << "adapter: " << windows << " windows, " << steps << " solver steps"
+      << line(", %.2f iterations per window on average (max %.0f)", windows ? double(totalIterations) / windows : 0.0,
+              maxIterations)
+      << "\n";
+  log << "time breakdown (" << config.participant << ", wall seconds)\n"
+      << line("  solver             %10.2f  %5.1f %%\n", solve, 100.0 * solve / total)
+      << line("  adapter data       %10.2f  %5.1f %%\n", data, 100.0 * data / total)
+      << line("  coupling library   %10.2f  %5.1f %%  (mapping, communication, acceleration, waiting)\n",
+              coupling, 100.0 * coupling / total)
+      << line("  total              %10.2f\n", total);
+  return windows;
+}
+
+} // namespace couplet::adapter

@@ -1,0 +1,165 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+#include "job/SolidJob.hpp"
+
+#include "analysis/FrequencyAnalysis.hpp"
+#include "analysis/StepRunner.hpp"
+#include "model/ModelBuilder.hpp"
+#include "util/SolidError.hpp"
+
+#include <chrono>
+#include <cstdarg>
+#include <cstdio>
+#include <fstream>
+#include <ostream>
+
+namespace couplet::solid::job {
+
+namespace {
+
+std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+std::string format(const char *fmt, ...)
+{
+  char buffer[1024];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buffer, sizeof buffer, fmt, args);
+  va_end(args);
+  return buffer;
+}
+
+double secondsSince(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+const char *procedureName(const model::Step &step)
+{
+  switch (step.procedure) {
+  case model::Procedure::Static: return "*STATIC";
+  case model::Procedure::Dynamic: return "*DYNAMIC";
+  case model::Procedure::Frequency: return "*FREQUENCY";
+  }
+  return "?";
+}
+
+std::string deckPath(const std::string &argument)
+{
+  const bool hasSuffix = argument.size() > 4 && argument.compare(argument.size() - 4, 4, ".inp") == 0;
+  return hasSuffix ? argument : argument + ".inp";
+}
+
+model::Model readDeck(const std::string &deck, std::ostream &log)
+{
+  const auto start = std::chrono::steady_clock::now();
+  log << "couplet-solid: reading " << deck << "\n";
+  if (!std::ifstream(deck))
+    throw SolidError("cannot open '" + deck + "': check the job name (couplet-solid JOB or JOB.inp)");
+  model::Model model = model::ModelBuilder::fromFile(deck);
+  log << format("  %zu nodes, %zu elements, %zu steps (%.3f s)\n", model.nodes.size(), model.elements.size(),
+                model.steps.size(), secondsSince(start));
+  // Refuse output we cannot write, before spending time on the steps.
+  output::OutputManager::check(model);
+  return model;
+}
+
+} // namespace
+
+SolidJob::SolidJob(const std::string &deck, std::ostream &log)
+    : _log(log), _job(deckPath(deck).substr(0, deckPath(deck).size() - 4)), _model(readDeck(deckPath(deck), log)),
+      _output(std::make_unique<output::OutputManager>(
+          _model, _job, output::OutputOptions{output::VtuFormat::AppendedBase64, &log}))
+{
+}
+
+SolidJob::~SolidJob() = default;
+
+void SolidJob::run()
+{
+  for (std::size_t s = 0; s < _model.steps.size(); ++s) {
+    if (_model.steps[s].procedure == model::Procedure::Frequency) {
+      runFrequencyStep(s);
+      continue;
+    }
+    std::unique_ptr<analysis::StructureSolver> solver = beginTimeStep(s);
+    analysis::StepRunner::run(*solver, &_log, [&](const analysis::StructureSolver &solved, bool last) {
+      writeIncrement(solved, last);
+    });
+    endTimeStep(*solver);
+  }
+  _log << "couplet-solid: done\n";
+}
+
+std::unique_ptr<analysis::StructureSolver> SolidJob::beginTimeStep(std::size_t s)
+{
+  _output->beginStep(s);
+  const model::Step &step = _model.steps[s];
+  auto solver = std::make_unique<analysis::StructureSolver>(_model, s, _hasState ? &_state : nullptr, &_log);
+  const bool nonlinear = solver->system().kinematics() == fe::Kinematics::TotalLagrangian;
+  const std::string hht = solver->dynamic() ? format(" HHT alpha %g", step.alpha) : std::string();
+  _log << format("step %zu (%s): %s%s, %s, %d dofs (%d free), period %g, first increment %g%s\n", s + 1,
+                 step.where.str().c_str(), procedureName(step), hht.c_str(),
+                 nonlinear ? "NLGEOM (total Lagrangian, St. Venant-Kirchhoff)" : "small strain",
+                 solver->system().dofCount(), solver->freeDofCount(), step.incrementation.period,
+                 step.incrementation.initial, step.incrementation.direct ? " (DIRECT)" : "");
+  _stepStart = std::chrono::steady_clock::now();
+  _stepIterations = 0;
+  return solver;
+}
+
+void SolidJob::writeIncrement(const analysis::StructureSolver &solver, bool lastOfStep)
+{
+  _stepIterations += solver.lastIterations();
+  const analysis::SolverState &x = solver.state();
+  const bool reactions = _output->wants("RF");
+  const Eigen::VectorXd rf = reactions ? solver.reactions() : Eigen::VectorXd();
+  _output->write({x.totalTime, x.increment, &x.displacement, solver.dynamic() ? &x.velocity : nullptr,
+                  reactions ? &rf : nullptr},
+                 lastOfStep);
+}
+
+void SolidJob::endTimeStep(const analysis::StructureSolver &solver)
+{
+  _state = solver.saveState();
+  _hasState = true;
+  const double seconds = secondsSince(_stepStart);
+  _log << format("  step %zu done: %d increments, %d Newton iterations, %.3f s (%.4f s per increment), max |u| = "
+                 "%.6g\n",
+                 solver.stepIndex() + 1, _state.increment, _stepIterations, seconds,
+                 _state.increment > 0 ? seconds / _state.increment : 0.0,
+                 _state.displacement.size() ? _state.displacement.cwiseAbs().maxCoeff() : 0.0);
+}
+
+void SolidJob::runFrequencyStep(std::size_t s)
+{
+  _output->beginStep(s);
+  const model::Step &step = _model.steps[s];
+  const analysis::StructuralSystem system(_model, fe::Kinematics::Linear);
+  _log << format("step %zu (%s): *FREQUENCY, %d modes, %d dofs, linear stiffness of the undeformed structure\n", s + 1,
+                 step.where.str().c_str(), step.frequency.modes, system.dofCount());
+  for (const model::Element &e : _model.elements) {
+    if (e.type == model::ElementType::C3D8I) {
+      _log << format("  note: C3D8I elements (e.g. %d): their incompatible modes are condensed statically and "
+                     "carry no mass, while ccx gives them mass; frequencies can differ from ccx's by about 1 %%\n",
+                     e.id);
+      break;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const Eigen::VectorXd u0 = Eigen::VectorXd::Zero(system.dofCount());
+  const fe::ActiveConditions conditions = fe::ActiveConditions::of(_model, system.dofs(), s);
+  const analysis::FrequencyResult result = analysis::FrequencyAnalysis::run(system, step, conditions, u0, &_log);
+  // RF of a mode: the nodal forces K phi (f_int is linear in u here).
+  const bool reactions = _output->wants("RF");
+  std::vector<Eigen::VectorXd> forces(result.modeShapes.size());
+  std::vector<output::ModeShape> modes;
+  for (std::size_t m = 0; m < result.modeShapes.size(); ++m) {
+    if (reactions)
+      system.internalForce(result.modeShapes[m], forces[m], nullptr);
+    modes.push_back({result.modeNumbers[m], result.eigenvalues[m], &result.modeShapes[m],
+                     reactions ? &forces[m] : nullptr});
+  }
+  _output->writeModes(modes, (_hasState ? _state.totalTime : 0.0) + 1.0);
+  _log << format("  step %zu done: %zu modes, %.3f s\n", s + 1, modes.size(), secondsSince(start));
+}
+
+} // namespace couplet::solid::job

@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// The standalone structure solver's command line (couplet-solid JOB.inp, like `ccx JOB`):
+// the job (job::SolidJob) reads and checks the deck, then runs its steps in order, each
+// from the state the previous one ended in. The couplet-solid executable (adapters/solid)
+// calls job::standalone without --adapter.
+#include "job/SolidMain.hpp"
+
+#include "job/SolidJob.hpp"
+#include "util/SolidError.hpp"
+
+#include <iostream>
+
+namespace couplet::solid::job {
+
+const char *usage()
+{
+  return "usage: couplet-solid JOB[.inp] [--adapter ADAPTER.yml [--config COUPLING.xml]]\n"
+         "\n"
+         "Reads the CalculiX/Abaqus deck JOB.inp (\".inp\" is appended if missing) and runs its\n"
+         "steps in order: *STATIC and *DYNAMIC (HHT-alpha), small strain or NLGEOM (total\n"
+         "Lagrangian, St. Venant-Kirchhoff), and *FREQUENCY (lowest modes, in Hz).\n"
+         "With --adapter the time steps are coupled to other participants as the adapter file\n"
+         "says (docs/adapter-guide.md); --config replaces its coupling configuration.\n"
+         "Output, next to the deck's job name:\n"
+         "  *NODE PRINT, NSET=X with U   JOB.X.csv     time,node,ux,uy,uz\n"
+         "  *NODE PRINT, NSET=X with RF  JOB.X.rf.csv  time,node,rfx,rfy,rfz\n"
+         "  *NODE PRINT, NSET=X with V   JOB.X.v.csv   time,node,vx,vy,vz (*DYNAMIC)\n"
+         "  *FREQUENCY                   JOB.frequencies.csv  mode,eigenvalue,frequency_hz\n"
+         "  *NODE PRINT (all variables)  JOB.dat       as CalculiX 2.20 prints it\n"
+         "  *NODE FILE with U (and RF)   JOB.<step>.vtu per step and the series JOB.pvd\n"
+         "  *EL FILE with S (and E)      arrays S, Mises (and E) in the same JOB.<step>.vtu\n"
+         "Exit code 0 on success, 1 on an input or solver error (message on stderr).\n";
+}
+
+int runGuarded(const std::function<void()> &body)
+{
+  try {
+    body();
+    return 0;
+  } catch (const SolidError &e) {
+    std::cout.flush();
+    std::cerr << "couplet-solid: error: " << e.what() << "\n";
+  } catch (const std::exception &e) {
+    std::cout.flush();
+    std::cerr << "couplet-solid: error: " << e.what() << "\n";
+  }
+  return 1;
+}
+
+int standalone(const std::string &deck)
+{
+  return runGuarded([&] {
+    job::SolidJob job(deck, std::cout);
+    job.run();
+  });
+}
+
+} // namespace couplet::solid::job
