@@ -1,0 +1,600 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
+"""The generic runner of a coupled case: what every case folder's `./run` uses.
+
+A case's run script declares the participants and a report, then calls main():
+
+    import couplet_case as cc
+    case = cc.Case(__file__, config="couplet-config.xml", quick_max_time=0.05)
+    case.participant("Fluid", "couplet-fluid", ["fluid.yml", "--adapter", "adapter.yml"], cwd="fluid")
+    case.participant("Solid", "couplet-solid", ["flap.inp", "--adapter", "adapter.yml"], cwd="solid")
+    def report(run):
+        t, ux = run.column("solid/couplet-Solid-watchpoint-Tip.log", "Time", "Displacement0")
+        run.compare("first max u_x(tip)", run.first_max(t, ux)[1], reference=0.198, unit="m", tolerance=0.02)
+    case.report = report
+    sys.exit(case.main())
+
+`./run [--quick] [--build DIR] [--verbose] [--keep] [--timeout S]` finds the executables
+under the build directory, removes the previous run's coupling logs and rendezvous files,
+starts every participant in its own process group (console output to <cwd>/<Name>.log),
+shows the progress per time window, stops all if one fails, then calls the report and
+prints the comparison table and timings (also written to run-summary.txt). Standard library
+only; plots need the gnuplot command. The helpers are in couplet_post.py.
+"""
+import argparse
+import datetime
+import glob
+import os
+import re
+import shutil
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+from couplet_post import (extrema, first_max, frequency, mean_amplitude, period, plot,
+                          read_columns, read_coupling_config, write_quick_config)
+
+__all__ = ["Case", "Run", "CONFIG", "extrema", "first_max", "period", "frequency",
+           "mean_amplitude", "read_columns", "plot"]
+
+
+class _Config(str):
+    """Type of CONFIG; the repr is what a reader of the command line wants to see."""
+    def __repr__(self):
+        return "CONFIG"
+
+
+#: In a participant's arguments: replaced by the coupling config (the quick copy with
+#: --quick). A participant without it gets `--config FILE` appended with --quick.
+CONFIG = _Config("<coupling config>")
+
+
+class CaseError(Exception):
+    """A mistake in the case or the build: printed as `run: message`, exit 1."""
+
+
+def _hms(seconds):
+    return str(datetime.timedelta(seconds=int(round(seconds))))
+
+
+class _Participant:
+    def __init__(self, name, executable, args, cwd, quick_args, env):
+        self.name, self.executable, self.cwd, self.env = name, executable, cwd, env
+        self.args, self.quick_args = list(args), None if quick_args is None else list(quick_args)
+        self.log = os.path.join(cwd, name + ".log")
+        self.command, self.process, self.thread, self.ended = None, None, None, None
+
+
+class _Tail:
+    """The complete lines appended to a file since the last call (the file may not exist yet)."""
+    def __init__(self, path):
+        self.path, self.offset, self.rest = path, 0, b""
+
+    def lines(self):
+        try:
+            with open(self.path, "rb") as f:
+                f.seek(self.offset)
+                data = f.read()
+                self.offset = f.tell()
+        except OSError:
+            return []
+        *complete, self.rest = (self.rest + data).split(b"\n")
+        return [c.decode("utf-8", "replace") for c in complete]
+
+
+_WINDOW_DONE = re.compile(r"time window (\d+)(?: of (\d+))? done, t = ([-+0-9.eEinfa]+)")
+
+
+class _Progress:
+    """Windows done, read from the second participant's iterations and convergence logs
+    (implicit schemes) or from the "time window N done" lines of its console log."""
+    def __init__(self, info, participant, tty):
+        self.info, self.tty, self.total = info, tty, info["windows"]
+        self.done, self.t, self.iterations, self.residual = 0, None, None, None
+        self.first_done_at = self.last_done_at = None
+        self.last_print, self.printed_done, self.pending = time.monotonic(), -1, False
+        self.columns = {}
+        self.residuals = {}
+        if participant is None:
+            self.sources = []
+        elif info["implicit"]:
+            base = os.path.join(participant.cwd, f"couplet-{participant.name}-")
+            self.sources = [("iterations", _Tail(base + "iterations.log")),
+                            ("convergence", _Tail(base + "convergence.log"))]
+        else:
+            self.sources = [("console", _Tail(participant.log))]
+
+    def poll(self, now):
+        done = self.done
+        for kind, tail in self.sources:
+            for line in tail.lines():
+                self._parse(kind, line.split())
+                if kind == "console":
+                    m = _WINDOW_DONE.search(line)
+                    if m:
+                        self.done, self.t = int(m.group(1)), float(m.group(3))
+                        self.total = self.total or (int(m.group(2)) if m.group(2) else None)
+        if self.done != done:
+            if self.first_done_at is None:
+                self.first_done_at, self.first_done = now, self.done
+            self.last_done_at = now
+            self.residual = self.residuals.get(self.done)
+            self.residuals = {w: r for w, r in self.residuals.items() if w > self.done}
+
+    def _parse(self, kind, fields):
+        if kind == "console" or not fields:
+            return
+        if fields[0] == "TimeWindow":
+            self.columns[kind] = fields
+            return
+        try:
+            row = dict(zip(self.columns.get(kind, []), (float(f) for f in fields)))
+        except ValueError:
+            return
+        if kind == "iterations" and "Iterations" in row:
+            self.done, self.iterations = int(row["TimeWindow"]), int(row["Iterations"])
+            if self.info["window_size"]:
+                self.t = self.done * self.info["window_size"]
+        elif kind == "convergence" and "TimeWindow" in row:
+            measures = [v for k, v in row.items() if k not in ("TimeWindow", "Iteration")]
+            self.residuals[int(row["TimeWindow"])] = max(measures, default=None)
+
+    def line(self, elapsed):
+        if self.done == 0:
+            return f"waiting for the first time window  elapsed {_hms(elapsed)}"
+        parts = [f"window {self.done}" + (f"/{self.total}" if self.total else "")]
+        if self.t is not None:
+            parts.append(f"t {self.t:.6g}")
+        if self.iterations is not None:
+            parts.append(f"iterations {self.iterations}")
+        if self.residual is not None:
+            parts.append(f"residual {self.residual:.1e}")
+        rate = elapsed / self.done
+        if self.done > self.first_done:  # from the first window seen on: without the start-up
+            rate = (self.last_done_at - self.first_done_at) / (self.done - self.first_done)
+        parts.append(f"{rate:.3g} s/window")
+        if self.total:
+            parts.append(f"left {_hms(rate * max(self.total - self.done, 0))}")
+        else:
+            parts.append(f"elapsed {_hms(elapsed)}")
+        return "  ".join(parts)
+
+    def show(self, now, elapsed, final=False):
+        """Prints the progress line if due: every 2 s on a terminal (rewriting one line),
+        otherwise at every 10 % of the windows (or every 30 s if the total is unknown, and at
+        least every 5 minutes)."""
+        if self.tty:
+            if final or now - self.last_print >= 2.0:
+                sys.stdout.write("\r" + self.line(elapsed) + "\033[K" + ("\n" if final else ""))
+                sys.stdout.flush()
+                self.last_print, self.pending = now, not final
+            return
+        if final:
+            due = self.done != self.printed_done
+        elif self.total:
+            step = max(self.total / 10.0, 1.0)
+            due = int(self.done / step) > int(max(self.printed_done, 0) / step) or self.printed_done < 0 < self.done
+        else:
+            due = self.done != self.printed_done and now - self.last_print >= 30.0
+        if due or now - self.last_print >= 300.0:
+            print(self.line(elapsed), flush=True)
+            self.last_print, self.printed_done = now, self.done
+
+    def clear(self):
+        """Ends a pending terminal progress line before other output."""
+        if self.pending:
+            sys.stdout.write("\n")
+            self.pending = False
+
+
+def _tail(path, n=20):
+    try:
+        with open(path, encoding="utf-8", errors="replace") as f:
+            return f.read().splitlines()[-n:]
+    except OSError as e:
+        return [f"(cannot read {path}: {e.strerror})"]
+
+
+def _time_breakdown(path):
+    """The last block of the log starting with a line `time breakdown`, up to a blank line."""
+    lines = _tail(path, n=100000)
+    starts = [i for i, l in enumerate(lines) if re.match(r"\s*(\S+:\s*)?time breakdown", l)]
+    if not starts:
+        return []
+    block = []
+    for l in lines[starts[-1]:starts[-1] + 60]:
+        if block and not l.strip():
+            break
+        block.append(l)
+    return block
+
+
+class Run:
+    """What the report gets: the finished run's files, comparisons and plots.
+
+    Attributes: quick (bool), dir (the case folder), config (the coupling config used),
+    info (read_coupling_config of it), wall_time (s). Paths are relative to the case folder.
+    The signal helpers extrema, first_max, period, frequency, mean_amplitude are methods too.
+    """
+    extrema, first_max, period = staticmethod(extrema), staticmethod(first_max), staticmethod(period)
+    frequency, mean_amplitude = staticmethod(frequency), staticmethod(mean_amplitude)
+
+    def __init__(self, case, quick, config, info, wall_time):
+        self.case, self.quick, self.dir = case, quick, case.dir
+        self.config, self.info, self.wall_time = config, info, wall_time
+        self.rows, self.skipped, self.notes = [], 0, []
+
+    def path(self, *parts):
+        return os.path.join(self.dir, *parts)
+
+    def column(self, path, *names):
+        """Columns of a table file (see couplet_post.read_columns): one list of floats per name."""
+        return read_columns(self.path(path), *names)
+
+    def log(self, participant):
+        """The console output (<cwd>/<Name>.log) of a participant, as text."""
+        with open(self.case._get(participant).log, encoding="utf-8", errors="replace") as f:
+            return f.read()
+
+    def note(self, text):
+        """Prints text and puts it into run-summary.txt."""
+        print(text)
+        self.notes.append(text)
+
+    def compare(self, name, value, reference, unit="", tolerance=0.01, relative=True, when="always"):
+        """A row of the comparison table. The error is (value - reference) / |reference| with
+        relative=True, else value - reference (in unit); it passes if |error| <= tolerance.
+        when: "always", "full" (skipped with --quick) or "quick" (only with --quick)."""
+        if when not in ("always", "full", "quick"):
+            raise ValueError(f"compare({name!r}): when must be always, full or quick, not {when!r}")
+        if when == ("quick" if not self.quick else "full"):
+            self.skipped += 1
+            return None
+        if relative and reference == 0:
+            raise ValueError(f"compare({name!r}): reference 0 needs relative=False")
+        try:
+            error = (value - reference) / abs(reference) if relative else value - reference
+            ok = abs(error) <= tolerance
+        except TypeError:
+            error, ok = None, False
+        row = dict(name=name, value=value, reference=reference, unit=unit, tolerance=tolerance,
+                   relative=relative, error=error, ok=bool(ok))
+        self.rows.append(row)
+        return row
+
+    def plot(self, png, xlabel, ylabel, series, **options):
+        """A PNG in the case folder from series of (label, xs, ys[, "lines"|"points"|"linespoints"]);
+        options: title, logy, size. See couplet_post.plot."""
+        return plot(self.path(png), xlabel, ylabel, series, **options)
+
+    def plot_coupling_logs(self, participant=None):
+        """couplet-<P>-convergence.png of the second participant (or the one named) with
+        tools/plot-coupling-logs.sh: residuals per iteration and iterations per window."""
+        p = self.case._get(participant or self.info["second"])
+        if shutil.which("gnuplot") is None:
+            print("plot: gnuplot not found, coupling-log plot skipped (apt-get install gnuplot-nox)")
+            return False
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot-coupling-logs.sh")
+        return subprocess.run([script, p.cwd, p.name]).returncode == 0
+
+    def table(self):
+        """The comparison table as lines of text."""
+        def number(v, unit=""):
+            return (f"{v:.6g}" if isinstance(v, (int, float)) else str(v)) + (f" {unit}" if unit else "")
+        body = [("quantity", "couplet", "reference", "error", "tolerance", "result")]
+        for r in self.rows:
+            if r["relative"]:
+                err = "-" if r["error"] is None else f"{100 * r['error']:+.3g} %"
+                tol = f"{100 * r['tolerance']:.3g} %"
+            else:
+                err = "-" if r["error"] is None else number(r["error"], r["unit"])
+                tol = number(r["tolerance"], r["unit"])
+            body.append((r["name"], number(r["value"], r["unit"]), number(r["reference"], r["unit"]),
+                         err, tol, "PASS" if r["ok"] else "FAIL"))
+        widths = [max(len(row[i]) for row in body) for i in range(6)]
+        return ["  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(row, widths)))
+                for row in body]
+
+
+class Case:
+    """A coupled case: its folder (of the run script), coupling config and participants."""
+
+    def __init__(self, run_file, config="couplet-config.xml", quick_max_time=None):
+        self.dir = os.path.dirname(os.path.abspath(run_file))
+        self.name = os.path.basename(self.dir)
+        self.config = os.path.join(self.dir, config)
+        self.quick_max_time = quick_max_time
+        self.participants = []
+        self.report = None  #: function(run) called after all participants succeeded
+
+    def participant(self, name, executable, args=(), cwd=".", quick_args=None, env=None):
+        """Adds a participant: `executable` (a name searched under the build directory, or a
+        path with a '/', relative to the case folder) with `args`, started in `cwd` (relative to
+        the case folder). quick_args: the arguments instead of args with --quick. env: extra
+        environment variables. CONFIG in the arguments stands for the coupling config."""
+        if any(p.name == name for p in self.participants):
+            raise CaseError(f"participant '{name}' declared twice")
+        self.participants.append(_Participant(name, executable, args, os.path.normpath(os.path.join(self.dir, cwd)),
+                                              quick_args, env))
+
+    def _get(self, name):
+        for p in self.participants:
+            if p.name == name:
+                return p
+        raise CaseError(f"no participant '{name}'; the participants are "
+                        + ", ".join(p.name for p in self.participants))
+
+    # ------------------------------------------------------------------------ main
+    def main(self, argv=None):
+        """Runs the case from the command line; returns the exit code."""
+        parser = argparse.ArgumentParser(prog="run", description=f"Runs the coupled case {self.name}.")
+        parser.add_argument("--quick", action="store_true", help="the few-window CI version of the case")
+        parser.add_argument("--build", metavar="DIR", help="build directory (default <repo>/build)")
+        parser.add_argument("--verbose", action="store_true", help="echo the participants' output")
+        parser.add_argument("--keep", action="store_true",
+                            help="keep couplet-config.quick.xml after a --quick run")
+        parser.add_argument("--timeout", type=float, metavar="SECONDS", help="stop all and fail after this")
+        parser.add_argument("build_dir", nargs="?", help=argparse.SUPPRESS)  # the old `run BUILD_DIR`
+        args = parser.parse_args(argv)
+        self.summary = [f"case {self.name} ({'quick' if args.quick else 'full'} run), "
+                        f"{datetime.datetime.now():%Y-%m-%d %H:%M:%S}"]
+        try:
+            return self._main(args)
+        except CaseError as e:
+            return self._finish(1, f"run: {e}")
+
+    def _finish(self, code, message):
+        print(message, flush=True)
+        self.summary.append(message)
+        with open(os.path.join(self.dir, "run-summary.txt"), "w") as f:
+            f.write("\n".join(self.summary) + "\n")
+        return code
+
+    def _find_root(self):
+        d = self.dir
+        while not (os.path.isfile(os.path.join(d, "CMakeLists.txt")) and os.path.isdir(os.path.join(d, "coupling-library"))):
+            if os.path.dirname(d) == d:
+                raise CaseError(f"no Couplet source tree (CMakeLists.txt and coupling-library/) above {self.dir}")
+            d = os.path.dirname(d)
+        return d
+
+    def _find_executables(self, build):
+        wanted = {p.executable for p in self.participants if "/" not in p.executable}
+        found = {}
+        for d, dirs, files in os.walk(build):
+            dirs[:] = sorted(x for x in dirs if x != "CMakeFiles" and not x.startswith("."))
+            for f in wanted & set(files):
+                path = os.path.join(d, f)
+                if f not in found and os.access(path, os.X_OK):
+                    found[f] = path
+        missing = sorted(wanted - set(found))
+        if missing:
+            raise CaseError(f"{', '.join(missing)} not found under {build}; build first: tools/build.sh")
+        for p in self.participants:
+            exe = found.get(p.executable) or os.path.join(self.dir, p.executable)
+            if not os.access(exe, os.X_OK):
+                raise CaseError(f"{exe} is not an executable file")
+            p.resolved = exe
+
+    def _main(self, args):
+        if not self.participants:
+            raise CaseError("the case declares no participants")
+        build = args.build or args.build_dir or os.path.join(self._find_root(), "build")
+        build = os.path.abspath(build)
+        if not os.path.isdir(build):
+            raise CaseError(f"build directory {build} not found; build first: tools/build.sh")
+        self._find_executables(build)
+        if not os.path.isfile(self.config):
+            raise CaseError(f"coupling config {self.config} not found")
+        config = self.config
+        if args.quick:
+            if self.quick_max_time is None:
+                raise CaseError("this case has no --quick version (Case(..., quick_max_time=...))")
+            config = os.path.splitext(self.config)[0] + ".quick.xml"
+            try:
+                write_quick_config(self.config, config, self.quick_max_time)
+            except ValueError as e:
+                raise CaseError(str(e)) from None
+        try:
+            info = read_coupling_config(config)
+        except ValueError as e:
+            raise CaseError(str(e)) from None
+        self._clean(info)
+        for p in self.participants:
+            a = p.quick_args if args.quick and p.quick_args is not None else p.args
+            uses_config = any(x is CONFIG for x in a)
+            a = [os.path.relpath(config, p.cwd) if x is CONFIG else str(x) for x in a]
+            if args.quick and not uses_config:
+                a += ["--config", config]
+            p.command = [p.resolved] + a
+        windows = f"{info['windows']} windows" if info["windows"] else "windows"
+        print(f"case {self.name}: {info['scheme']} coupling of {', '.join(p.name for p in self.participants)}, "
+              f"{windows}" + (f" of {info['window_size']:g} s" if info["window_size"] else "")
+              + (f" up to t = {info['max_time']:g} s" if info["max_time"] else "")
+              + (" (--quick)" if args.quick else ""))
+        self.summary[0] += f", {info['scheme']}, {windows}"
+        for p in self.participants:
+            print(f"  {p.name}: {' '.join(p.command)}  > {os.path.relpath(p.log, self.dir)}")
+        start = time.monotonic()
+        code, progress = self._run(args, info)
+        wall = time.monotonic() - start
+        if args.quick and not args.keep and code == 0:
+            os.remove(config)
+        if code != 0:
+            return code
+        return self._report(Run(self, args.quick, config, info, wall), progress)
+
+    def _clean(self, info):
+        """Removes the previous run's coupling logs and rendezvous directories."""
+        for p in self.participants:
+            for f in glob.glob(os.path.join(p.cwd, "couplet-*.log")):
+                os.remove(f)
+            for d in info["exchange_directories"]:
+                for sub in ("couplet-run", "precice-run"):
+                    path = os.path.normpath(os.path.join(p.cwd, d, sub))
+                    if os.path.isdir(path):
+                        shutil.rmtree(path)
+
+    # ----------------------------------------------------------------- processes
+    def _start(self, p, verbose, lock):
+        out = open(p.log, "wb")
+        env = dict(os.environ, **(p.env or {}))
+        try:
+            p.process = subprocess.Popen(p.command, cwd=p.cwd, env=env, stdin=subprocess.DEVNULL,
+                                         stdout=subprocess.PIPE if verbose else out,
+                                         stderr=subprocess.STDOUT, start_new_session=True)
+        except OSError as e:
+            out.close()
+            raise CaseError(f"cannot start {p.name} ({p.command[0]}): {e.strerror}") from None
+        def wait():  # the exit time, to name the participant that failed first
+            p.process.wait()
+            p.ended = time.monotonic()
+        threading.Thread(target=wait, daemon=True).start()
+        if not verbose:
+            out.close()
+            return
+
+        def echo():
+            with out:
+                for line in p.process.stdout:
+                    out.write(line)
+                    out.flush()
+                    with lock:
+                        try:
+                            sys.stdout.write(f"[{p.name}] " + line.decode("utf-8", "replace"))
+                            sys.stdout.flush()
+                        except (OSError, ValueError):  # console gone: the log still gets all
+                            pass
+        p.thread = threading.Thread(target=echo, daemon=True)
+        p.thread.start()
+
+    def _stop(self, grace=0.0):
+        """Waits `grace` s for the running participants to exit by themselves, then SIGTERM to
+        their process groups, SIGKILL after 5 s. Returns those that had failed by themselves
+        (non-zero exit before any signal), the first to end first."""
+        running = lambda: [p for p in self.participants if p.process and not p.ended]
+        deadline = time.monotonic() + grace
+        while running() and time.monotonic() < deadline:
+            time.sleep(0.1)
+        failed = sorted((p for p in self.participants if p.ended and p.process.returncode != 0),
+                        key=lambda p: p.ended)
+        for sig in (signal.SIGTERM, signal.SIGKILL):
+            for p in running():
+                try:
+                    os.killpg(p.process.pid, sig)
+                except ProcessLookupError:
+                    pass
+            deadline = time.monotonic() + 5.0
+            while running() and time.monotonic() < deadline:
+                time.sleep(0.1)
+        return failed
+
+    def _run(self, args, info):
+        second = next((p for p in self.participants if p.name == info["second"]), self.participants[-1])
+        progress = _Progress(info, None if args.verbose else second, sys.stdout.isatty())
+        lock = threading.Lock()
+        previous = signal.signal(signal.SIGTERM, signal.default_int_handler)
+        start = time.monotonic()
+        failure = None
+        try:
+            for p in self.participants:
+                self._start(p, args.verbose, lock)
+            last_poll = 0.0
+            while True:
+                codes = [p.process.returncode if p.ended else None for p in self.participants]
+                now = time.monotonic()
+                if any(c not in (None, 0) for c in codes):
+                    failure = "participant"
+                    break
+                if all(c == 0 for c in codes):
+                    break
+                if args.timeout and now - start > args.timeout:
+                    failure = f"timeout: stopped all participants after {args.timeout:g} s"
+                    break
+                if not args.verbose and now - last_poll >= 1.0:
+                    progress.poll(now)
+                    progress.show(now, now - start)
+                    last_poll = now
+                time.sleep(0.2)
+        except KeyboardInterrupt:
+            progress.clear()
+            print("run: interrupted; stopping all participants", flush=True)
+            self._stop()
+            return self._finish(130, "run: interrupted, all participants stopped"), progress
+        except CaseError:
+            self._stop()
+            raise
+        finally:
+            signal.signal(signal.SIGTERM, previous)
+        if failure is None:
+            for p in self.participants:
+                if p.thread:
+                    p.thread.join(timeout=5.0)
+            if not args.verbose:
+                now = time.monotonic()
+                progress.poll(now)
+                progress.show(now, now - start, final=True)
+            return 0, progress
+        progress.clear()
+        failed = self._stop(grace=2.0 if failure == "participant" else 0.0)
+        for p in self.participants:
+            if p.thread:
+                p.thread.join(timeout=5.0)
+            for line in _tail(p.log):
+                print(f"[{p.name}] {line}")
+        if failure != "participant":
+            return self._finish(1, f"run: {failure}"), progress
+        def how(p):
+            code = p.process.returncode
+            return f"killed by {signal.Signals(-code).name}" if code < 0 else f"exit code {code}"
+        def follower(p):  # "participant 'X' failed: ..." is the library passing on X's error
+            tail = "\n".join(_tail(p.log))
+            return any(f"participant '{q.name}' failed" in tail for q in failed if q is not p)
+        failed.sort(key=follower)
+        text = "; ".join(f"participant '{p.name}' failed ({how(p)}); see {p.log}" for p in failed)
+        return self._finish(1, f"run: {text}"), progress
+
+    # -------------------------------------------------------------------- report
+    def _report(self, run, progress):
+        lines = []
+        code, message = 0, None
+        if self.report:
+            try:
+                self.report(run)
+            except Exception as e:  # the report's own mistake or missing output: still a result
+                import traceback
+                traceback.print_exc()
+                code, message = 1, f"run: the report failed: {type(e).__name__}: {e}"
+        if run.rows:
+            lines += ["", "comparison:"] + ["  " + l for l in run.table()]
+        if run.skipped:
+            lines.append(f"  ({run.skipped} comparison{'s' if run.skipped > 1 else ''} for the {'full' if run.quick else 'quick'} run only, skipped)")
+        lines += ["", self._timings(run, progress)]
+        for p in self.participants:
+            block = _time_breakdown(p.log)
+            if block:
+                lines += [f"{p.name} ({os.path.relpath(p.log, self.dir)}):"] + block
+        print("\n".join(lines))
+        self.summary += run.notes + lines
+        failed = [r["name"] for r in run.rows if not r["ok"]]
+        if message is None and failed:
+            code, message = 1, (f"run: FAILED: {len(failed)} of {len(run.rows)} comparisons out of "
+                                f"tolerance: {', '.join(failed)}")
+        if message is None:
+            message = f"run: PASS ({len(run.rows)} comparisons within tolerance)"
+        return self._finish(code, message)
+
+    def _timings(self, run, progress):
+        text = f"time: wall {_hms(run.wall_time)} ({run.wall_time:.3g} s)"
+        p = next((p for p in self.participants if p.name == run.info["second"]), None)
+        log = p and os.path.join(p.cwd, f"couplet-{p.name}-iterations.log")
+        if run.info["implicit"] and log and os.path.isfile(log):
+            window, its = read_columns(log, "TimeWindow", "Iterations")
+            later = [i for w, i in zip(window, its) if w > 1] or its
+            if its:
+                text += (f", {len(its)} windows, iterations per window mean {sum(later) / len(later):.3g} "
+                         f"max {max(later):.0f}" + (" (after the first window)" if len(its) > 1 else ""))
+        elif progress.done:
+            text += f", {progress.done} windows"
+        return text
