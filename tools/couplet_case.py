@@ -32,7 +32,7 @@ import sys
 import threading
 import time
 
-from couplet_post import (extrema, first_max, frequency, mean_amplitude, period, plot,
+from couplet_post import (Run, extrema, first_max, frequency, mean_amplitude, period, plot,
                           read_columns, read_coupling_config, write_quick_config)
 
 __all__ = ["Case", "Run", "CONFIG", "extrema", "first_max", "period", "frequency",
@@ -210,93 +210,6 @@ def _time_breakdown(path):
     return block
 
 
-class Run:
-    """What the report gets: the finished run's files, comparisons and plots.
-
-    Attributes: quick (bool), dir (the case folder), config (the coupling config used),
-    info (read_coupling_config of it), wall_time (s). Paths are relative to the case folder.
-    The signal helpers extrema, first_max, period, frequency, mean_amplitude are methods too.
-    """
-    extrema, first_max, period = staticmethod(extrema), staticmethod(first_max), staticmethod(period)
-    frequency, mean_amplitude = staticmethod(frequency), staticmethod(mean_amplitude)
-
-    def __init__(self, case, quick, config, info, wall_time):
-        self.case, self.quick, self.dir = case, quick, case.dir
-        self.config, self.info, self.wall_time = config, info, wall_time
-        self.rows, self.skipped, self.notes = [], 0, []
-
-    def path(self, *parts):
-        return os.path.join(self.dir, *parts)
-
-    def column(self, path, *names):
-        """Columns of a table file (see couplet_post.read_columns): one list of floats per name."""
-        return read_columns(self.path(path), *names)
-
-    def log(self, participant):
-        """The console output (<cwd>/<Name>.log) of a participant, as text."""
-        with open(self.case._get(participant).log, encoding="utf-8", errors="replace") as f:
-            return f.read()
-
-    def note(self, text):
-        """Prints text and puts it into run-summary.txt."""
-        print(text)
-        self.notes.append(text)
-
-    def compare(self, name, value, reference, unit="", tolerance=0.01, relative=True, when="always"):
-        """A row of the comparison table. The error is (value - reference) / |reference| with
-        relative=True, else value - reference (in unit); it passes if |error| <= tolerance.
-        when: "always", "full" (skipped with --quick) or "quick" (only with --quick)."""
-        if when not in ("always", "full", "quick"):
-            raise ValueError(f"compare({name!r}): when must be always, full or quick, not {when!r}")
-        if when == ("quick" if not self.quick else "full"):
-            self.skipped += 1
-            return None
-        if relative and reference == 0:
-            raise ValueError(f"compare({name!r}): reference 0 needs relative=False")
-        try:
-            error = (value - reference) / abs(reference) if relative else value - reference
-            ok = abs(error) <= tolerance
-        except TypeError:
-            error, ok = None, False
-        row = dict(name=name, value=value, reference=reference, unit=unit, tolerance=tolerance,
-                   relative=relative, error=error, ok=bool(ok))
-        self.rows.append(row)
-        return row
-
-    def plot(self, png, xlabel, ylabel, series, **options):
-        """A PNG in the case folder from series of (label, xs, ys[, "lines"|"points"|"linespoints"]);
-        options: title, logy, size. See couplet_post.plot."""
-        return plot(self.path(png), xlabel, ylabel, series, **options)
-
-    def plot_coupling_logs(self, participant=None):
-        """couplet-<P>-convergence.png of the second participant (or the one named) with
-        tools/plot-coupling-logs.sh: residuals per iteration and iterations per window."""
-        p = self.case._get(participant or self.info["second"])
-        if shutil.which("gnuplot") is None:
-            print("plot: gnuplot not found, coupling-log plot skipped (apt-get install gnuplot-nox)")
-            return False
-        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot-coupling-logs.sh")
-        return subprocess.run([script, p.cwd, p.name]).returncode == 0
-
-    def table(self):
-        """The comparison table as lines of text."""
-        def number(v, unit=""):
-            return (f"{v:.6g}" if isinstance(v, (int, float)) else str(v)) + (f" {unit}" if unit else "")
-        body = [("quantity", "couplet", "reference", "error", "tolerance", "result")]
-        for r in self.rows:
-            if r["relative"]:
-                err = "-" if r["error"] is None else f"{100 * r['error']:+.3g} %"
-                tol = f"{100 * r['tolerance']:.3g} %"
-            else:
-                err = "-" if r["error"] is None else number(r["error"], r["unit"])
-                tol = number(r["tolerance"], r["unit"])
-            body.append((r["name"], number(r["value"], r["unit"]), number(r["reference"], r["unit"]),
-                         err, tol, "PASS" if r["ok"] else "FAIL"))
-        widths = [max(len(row[i]) for row in body) for i in range(6)]
-        return ["  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(row, widths)))
-                for row in body]
-
-
 class Case:
     """A coupled case: its folder (of the run script), coupling config and participants."""
 
@@ -361,13 +274,13 @@ class Case:
 
     def _find_executables(self, build):
         wanted = {p.executable for p in self.participants if "/" not in p.executable}
-        found = {}
+        candidates = {}
         for d, dirs, files in os.walk(build):
-            dirs[:] = sorted(x for x in dirs if x != "CMakeFiles" and not x.startswith("."))
+            dirs[:] = [x for x in dirs if x != "CMakeFiles" and not x.startswith(".")]
             for f in wanted & set(files):
-                path = os.path.join(d, f)
-                if f not in found and os.access(path, os.X_OK):
-                    found[f] = path
+                if os.access(os.path.join(d, f), os.X_OK):
+                    candidates.setdefault(f, []).append(os.path.join(d, f))
+        found = {f: min(paths, key=lambda p: (p.count(os.sep), p)) for f, paths in candidates.items()}
         missing = sorted(wanted - set(found))
         if missing:
             raise CaseError(f"{', '.join(missing)} not found under {build}; build first: tools/build.sh")

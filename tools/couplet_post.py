@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
-"""Post-processing helpers of the case runner (tools/couplet_case.py), standard library only.
+"""Post-processing of the case runner (tools/couplet_case.py), standard library only.
 
+- Run: what a case's report gets (files, compare(), plot(), the signal helpers);
 - read_columns(path, *names): columns of a whitespace- or comma-separated table with a header;
 - extrema, first_max, period, frequency, mean_amplitude: signal analysis of sampled data;
 - plot(png, xlabel, ylabel, series): a PNG through the gnuplot command;
@@ -17,7 +18,7 @@ import tempfile
 import xml.etree.ElementTree as ET
 import xml.parsers.expat
 
-__all__ = ["read_columns", "extrema", "first_max", "period", "frequency", "mean_amplitude",
+__all__ = ["Run", "read_columns", "extrema", "first_max", "period", "frequency", "mean_amplitude",
            "plot", "gnuplot_available", "read_coupling_config", "write_quick_config"]
 
 
@@ -303,3 +304,91 @@ def write_quick_config(path, out, max_time):
     with open(out, "wb") as f:
         f.write(new.encode("utf-8"))
     return m.group(3)
+
+
+# ------------------------------------------------------------------- what the report gets
+class Run:
+    """What the report gets: the finished run's files, comparisons and plots.
+
+    Attributes: quick (bool), dir (the case folder), config (the coupling config used),
+    info (read_coupling_config of it), wall_time (s). Paths are relative to the case folder.
+    The signal helpers extrema, first_max, period, frequency, mean_amplitude are methods too.
+    """
+    extrema, first_max, period = staticmethod(extrema), staticmethod(first_max), staticmethod(period)
+    frequency, mean_amplitude = staticmethod(frequency), staticmethod(mean_amplitude)
+
+    def __init__(self, case, quick, config, info, wall_time):
+        self.case, self.quick, self.dir = case, quick, case.dir
+        self.config, self.info, self.wall_time = config, info, wall_time
+        self.rows, self.skipped, self.notes = [], 0, []
+
+    def path(self, *parts):
+        return os.path.join(self.dir, *parts)
+
+    def column(self, path, *names):
+        """Columns of a table file (see couplet_post.read_columns): one list of floats per name."""
+        return read_columns(self.path(path), *names)
+
+    def log(self, participant):
+        """The console output (<cwd>/<Name>.log) of a participant, as text."""
+        with open(self.case._get(participant).log, encoding="utf-8", errors="replace") as f:
+            return f.read()
+
+    def note(self, text):
+        """Prints text and puts it into run-summary.txt."""
+        print(text)
+        self.notes.append(text)
+
+    def compare(self, name, value, reference, unit="", tolerance=0.01, relative=True, when="always"):
+        """A row of the comparison table. The error is (value - reference) / |reference| with
+        relative=True, else value - reference (in unit); it passes if |error| <= tolerance.
+        when: "always", "full" (skipped with --quick) or "quick" (only with --quick)."""
+        if when not in ("always", "full", "quick"):
+            raise ValueError(f"compare({name!r}): when must be always, full or quick, not {when!r}")
+        if when == ("quick" if not self.quick else "full"):
+            self.skipped += 1
+            return None
+        if relative and reference == 0:
+            raise ValueError(f"compare({name!r}): reference 0 needs relative=False")
+        try:
+            error = (value - reference) / abs(reference) if relative else value - reference
+            ok = abs(error) <= tolerance
+        except TypeError:
+            error, ok = None, False
+        row = dict(name=name, value=value, reference=reference, unit=unit, tolerance=tolerance,
+                   relative=relative, error=error, ok=bool(ok))
+        self.rows.append(row)
+        return row
+
+    def plot(self, png, xlabel, ylabel, series, **options):
+        """A PNG in the case folder from series of (label, xs, ys[, "lines"|"points"|"linespoints"]);
+        options: title, logy, size. See couplet_post.plot."""
+        return plot(self.path(png), xlabel, ylabel, series, **options)
+
+    def plot_coupling_logs(self, participant=None):
+        """couplet-<P>-convergence.png of the second participant (or the one named) with
+        tools/plot-coupling-logs.sh: residuals per iteration and iterations per window."""
+        p = self.case._get(participant or self.info["second"])
+        if shutil.which("gnuplot") is None:
+            print("plot: gnuplot not found, coupling-log plot skipped (apt-get install gnuplot-nox)")
+            return False
+        script = os.path.join(os.path.dirname(os.path.abspath(__file__)), "plot-coupling-logs.sh")
+        return subprocess.run([script, p.cwd, p.name]).returncode == 0
+
+    def table(self):
+        """The comparison table as lines of text."""
+        def number(v, unit=""):
+            return (f"{v:.6g}" if isinstance(v, (int, float)) else str(v)) + (f" {unit}" if unit else "")
+        body = [("quantity", "couplet", "reference", "error", "tolerance", "result")]
+        for r in self.rows:
+            if r["relative"]:
+                err = "-" if r["error"] is None else f"{100 * r['error']:+.3g} %"
+                tol = f"{100 * r['tolerance']:.3g} %"
+            else:
+                err = "-" if r["error"] is None else number(r["error"], r["unit"])
+                tol = number(r["tolerance"], r["unit"])
+            body.append((r["name"], number(r["value"], r["unit"]), number(r["reference"], r["unit"]),
+                         err, tol, "PASS" if r["ok"] else "FAIL"))
+        widths = [max(len(row[i]) for row in body) for i in range(6)]
+        return ["  ".join(c.ljust(w) if i == 0 else c.rjust(w) for i, (c, w) in enumerate(zip(row, widths)))
+                for row in body]

@@ -5,4 +5,4 @@
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 "$root/tools/build.sh" "$root/build"
-"$root/config-examples/solverdummy/run" "$root/build"
+"$root/config-examples/solverdummy/run" --build "$root/build"

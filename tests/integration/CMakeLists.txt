@@ -144,6 +144,20 @@ set_tests_properties(integration.failure-max-iterations-reported integration.fai
                      integration.failure-peer-never-comes
                      integration.failure-wrong-config-hash integration.failure-stale-rendezvous
                      PROPERTIES LABELS integration TIMEOUT 60)
+# The example case folder through the case runner (tools/couplet_case.py), as tools/demo.sh
+# runs it, and its --quick version (3 windows, the config copy with max-time replaced). Both
+# write into config-examples/solverdummy/ (git-ignored), hence the lock.
+foreach(mode full quick)
+  set(flag "")
+  if(mode STREQUAL quick)
+    set(flag --quick)
+  endif()
+  add_test(NAME integration.solverdummy-case-${mode}
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/config-examples/solverdummy/run --build ${CMAKE_BINARY_DIR} ${flag}
+                   --timeout 60)
+  set_tests_properties(integration.solverdummy-case-${mode} PROPERTIES LABELS integration TIMEOUT 90
+                       RESOURCE_LOCK solverdummy-case ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endforeach()
 add_subdirectory(mapping)
 add_subdirectory(solid)
 add_subdirectory(fluid)
