@@ -171,7 +171,7 @@ class _Progress:
                 self.last_print, self.pending = now, not final
             return
         if final:
-            due = self.done != self.printed_done
+            due = self.done not in (0, self.printed_done)
         elif self.total:
             step = max(self.total / 10.0, 1.0)
             due = int(self.done / step) > int(max(self.printed_done, 0) / step) or self.printed_done < 0 < self.done
@@ -285,7 +285,7 @@ class Case:
         if missing:
             raise CaseError(f"{', '.join(missing)} not found under {build}; build first: tools/build.sh")
         for p in self.participants:
-            exe = found.get(p.executable) or os.path.join(self.dir, p.executable)
+            exe = found.get(p.executable) or os.path.normpath(os.path.join(self.dir, p.executable))
             if not os.access(exe, os.X_OK):
                 raise CaseError(f"{exe} is not an executable file")
             p.resolved = exe
@@ -332,11 +332,11 @@ class Case:
         start = time.monotonic()
         code, progress = self._run(args, info)
         wall = time.monotonic() - start
+        if code == 0:
+            code = self._report(Run(self, args.quick, config, info, wall), progress)
         if args.quick and not args.keep and code == 0:
             os.remove(config)
-        if code != 0:
-            return code
-        return self._report(Run(self, args.quick, config, info, wall), progress)
+        return code
 
     def _clean(self, info):
         """Removes the previous run's coupling logs and rendezvous directories."""
@@ -477,7 +477,9 @@ class Case:
                 self.report(run)
             except Exception as e:  # the report's own mistake or missing output: still a result
                 import traceback
+                sys.stdout.flush()
                 traceback.print_exc()
+                sys.stderr.flush()
                 code, message = 1, f"run: the report failed: {type(e).__name__}: {e}"
         if run.rows:
             lines += ["", "comparison:"] + ["  " + l for l in run.table()]
