@@ -7,12 +7,12 @@ blocks of quadrilaterals (the block layout of the preCICE tutorial's blockMeshDi
 extruded one hexahedron thick in z in [0, DEPTH], DEPTH = 1 m by default (the solid mesh
 has the same z-range, so a force per metre of depth is the force on the solid):
 
-    y = 4  +---------------+---+---------------+
-           |  upper left   | a |  upper right  |    a: above the flap (nf cells across)
-    y = 1  +---------------+---+---------------+
-           |  lower left   |flap|  lower right |    lower blocks: nl cells along the flap
-    y = 0  +---------------+    +--------------+
-         x = -3       -0.05  0.05             3
+    y = 4  +--------------+---+--------------+
+           |  upper left  | A |  upper right |    A: above the flap, nf cells across
+    y = 1  +--------------+---+--------------+
+           |  lower left  |###|  lower right |    ###: the flap (not meshed); nl cells
+    y = 0  +--------------+###+--------------+         along it
+        x = -3        -0.05   0.05           3
 
 Cells are graded towards the flap: in x from a first cell hx0 beside the flap to the inlet
 and the outlet, in y from a first cell hy0 above the tip to the top wall (geometric
@@ -25,17 +25,22 @@ cell count and the in-plane quality (largest aspect ratio, non-orthogonality, sk
 as OpenFOAM's checkMesh defines them; --foam also runs checkMesh itself).
 
     python3 make-mesh.py                          # coarse -> fluid/flap-channel.msh (committed)
-    python3 make-mesh.py --level medium --output runs/flap-channel-medium.msh
+    python3 make-mesh.py --level medium           # -> fluid/flap-channel-medium.msh (fluid-medium.yml)
     python3 make-mesh.py --foam runs/foam-coarse  # + OpenFOAM polyMesh and checkMesh
+    python3 make-mesh.py --quality fluid/results/fluid_20.vtu   # quality of a moved mesh
 
-Levels (cells): coarse 3776, medium 15104, fine 33984 (each a factor in every direction).
+Levels (cells): coarse 3776, medium 15104, fine 33984 (sizes divided by 1, 2, 3).
+--quality reads a VTU couplet-fluid wrote (the mesh at its moved points) and prints the
+same quality figures and the largest point displacement; it needs no gmsh.
 gmsh is needed only here; gmshToFoam and checkMesh (OpenFOAM) only for --foam.
 """
 import argparse
+import base64
 import math
 import os
 import re
 import shutil
+import struct
 import subprocess
 import sys
 import tempfile
@@ -154,6 +159,36 @@ def read_msh(path):
     return points, hexes, faces
 
 
+def read_vtu(path):
+    """(points {tag: (x, y, z)}, hexahedra [node tags], largest |pointDisplacement|) of a
+    VTU that couplet-fluid wrote (appended base64, UInt32 block headers, every cell a
+    hexahedron for these meshes)."""
+    text = open(path).read()
+    arrays = re.findall(r'<DataArray type="(\w+)"(?: Name="(\w+)")?(?: NumberOfComponents="(\d+)")?'
+                        r' format="appended" offset="(\d+)"/>', text)
+    data = text[text.index("<AppendedData"):]
+    data = data[data.index("_") + 1:]
+    data = data[:data.index("<")].strip()
+    codes = {"Float64": "d", "Int32": "i", "Int64": "q", "UInt8": "B"}
+    got = {}
+    for kind, name, comps, offset in arrays:
+        off = int(offset)
+        size = struct.unpack("<I", base64.b64decode(data[off:off + 8])[:4])[0]
+        raw = base64.b64decode(data[off:off + 4 * math.ceil((4 + size) / 3)])[4:4 + size]
+        values = struct.unpack(f"<{size // struct.calcsize(codes[kind])}{codes[kind]}", raw)
+        n = int(comps or 1)
+        got[name or "Points"] = [values[k:k + n] for k in range(0, len(values), n)] if n > 1 else values
+    points = {i + 1: tuple(p) for i, p in enumerate(got["Points"])}
+    hexes, start = [], 0
+    for end in got["offsets"]:
+        if end - start != 8:
+            sys.exit(f"make-mesh.py: {path}: a cell that is no hexahedron")
+        hexes.append([n + 1 for n in got["connectivity"][start:end]])
+        start = end
+    dmax = max(math.sqrt(sum(c * c for c in d)) for d in got["pointDisplacement"])
+    return points, hexes, dmax
+
+
 def quad_quality(points, hexes):
     """In-plane quality of a one-cell-thick hexahedral mesh from its z = min faces: largest
     aspect ratio (longest / shortest edge), largest non-orthogonality (deg, angle between
@@ -250,7 +285,14 @@ def main():
     ap.add_argument("--output", help="the .msh to write (default fluid/flap-channel.msh for coarse, "
                                      "fluid/flap-channel-LEVEL.msh otherwise)")
     ap.add_argument("--foam", metavar="CASE", help="also write CASE/constant/polyMesh and run checkMesh")
+    ap.add_argument("--quality", metavar="VTU", help="only print the quality of the mesh in a couplet-fluid VTU")
     a = ap.parse_args()
+    if a.quality:
+        points, hexes, dmax = read_vtu(a.quality)
+        aspect, non_orth, skew = quad_quality(points, hexes)
+        print(f"{a.quality}: {len(hexes)} cells, largest point displacement {dmax:.4g} m; max aspect "
+              f"ratio {aspect:.2f}, max non-orthogonality {non_orth:.2f} deg, max skewness {skew:.3f}")
+        return
     if a.depth <= 0:
         ap.error("--depth must be > 0")
     if shutil.which("gmsh") is None:
