@@ -84,6 +84,7 @@ void SolidAdapter::startStep(std::size_t first)
       continue;
     }
     _solver = _job.beginTimeStep(_step);
+    _solver->startAccelerations(); // from the deck's loads, before any coupling load
     return;
   }
 }

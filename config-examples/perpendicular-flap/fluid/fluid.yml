@@ -9,9 +9,14 @@ mesh:
   patch-types: {top: wall, bottom: wall, flap: wall, front: empty, back: empty}
 fluid: {density: 1, viscosity: 1}
 time: {end: 5, step: 0.01}
+# The schemes of the preCICE tutorial's pimpleFoam (fluid-openfoam/system/fvSchemes: Euler,
+# bounded Gauss upwind), which made the published tip curves of reference/: first order,
+# their numerical viscosity (about U h / 2) adds to nu = 1 and raises the force on the flap.
+# With backward and linear-upwind (second order) the first maximum is 0.186 m, 6 % lower
+# (README.md, "Schemes").
 schemes:
-  time: backward
-  convection: linear-upwind
+  time: euler
+  convection: upwind
   gradient: gauss-linear
 # PISO as the preCICE tutorial's pimpleFoam: one outer corrector, four pressure
 # correctors. The diffusion number nu dt / h^2 is 16 beside the flap (h = 0.025 m): two
@@ -26,8 +31,11 @@ solvers:
   p: {method: pcg, preconditioner: amg, tolerance: 1e-7, relative-tolerance: 0.01}
   p-final: {method: pcg, preconditioner: amg, tolerance: 1e-7}
   U: {method: bicgstab, preconditioner: dilu, tolerance: 1e-8, relative-tolerance: 0.1}
-# Inflow 10 m/s from t = 0 (no ramp, as the tutorial); no-slip walls top and bottom (as
-# the tutorial); the flap is a no-slip wall that moves with its mesh.
+# As the preCICE tutorial whose published results reference/ holds: the whole channel starts
+# at 10 m/s (internalField uniform (10 0 0); preCICE tutorials issue #612) with 10 m/s at the
+# inlet from t = 0; no-slip walls top and bottom; the flap is a no-slip wall that moves
+# with its mesh.
+initial: {velocity: [10, 0, 0]}
 boundary:
   inlet: {velocity: {type: fixed-value, value: [10, 0, 0]}}
   outlet: {velocity: zero-gradient, pressure: {type: fixed-value, value: 0}}

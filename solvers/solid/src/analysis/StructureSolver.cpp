@@ -134,6 +134,12 @@ void StructureSolver::applyPrescribed(double stepTime, Eigen::VectorXd &u) const
   }
 }
 
+void StructureSolver::startAccelerations()
+{
+  if (_dynamic && !_state.hasAcceleration)
+    initialAcceleration();
+}
+
 void StructureSolver::initialAcceleration()
 {
   Eigen::VectorXd &u = _state.displacement;

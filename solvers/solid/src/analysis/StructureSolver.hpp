@@ -52,6 +52,12 @@ public:
   StructureSolver &operator=(const StructureSolver &) = delete;
 
   // --- hooks --------------------------------------------------------------------------
+  /// Dynamic steps: computes the accelerations at the start from M a = f_ext - f_int with
+  /// the loads in force now, when the state has none (the first preSolve() does it
+  /// otherwise, with the coupling loads set by then). A coupling adapter calls it before
+  /// any coupling load, so that the start is the same for every iteration of the first
+  /// window. Does nothing for static steps or when accelerations are known.
+  void startAccelerations();
   /// Sets the size of the next increment. @throws SolidError when dt <= 0.
   void preSolve(double dt);
   /// Solves the increment set by preSolve(). @throws NewtonFailure when Newton does not
