@@ -1,0 +1,88 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
+"""Turek-Hron FSI3 as a coupled case, shared by ./run (coarse) and ./run-fine.
+
+The report takes u_x(A), u_y(A) from the structure's watch point A (couplet-Solid-watchpoint-A.log)
+and drag and lift on cylinder + flap from the fluid's forces-obstacle.csv (N per unit depth), and
+states each as Turek-Hron do: mean +- amplitude [frequency] over the last period, against the
+Featflow values (Turek, Hron, Razzaq et al., dt 0.00025; ../../../shared/reference/turek-hron.md).
+With --quick the run's last values are compared with a stored trace of the same windows instead.
+"""
+import csv
+import os
+import sys
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import couplet_case as cc
+
+# Featflow FSI3 (mean, amplitude, frequency in Hz); displacements in m.
+FEATFLOW = {
+    "u_x(A)": (-2.88e-3, 2.72e-3, 10.93),
+    "u_y(A)": (1.47e-3, 34.99e-3, 5.46),
+    "drag": (460.5, 27.74, 10.93),
+    "lift": (2.50, 153.91, 5.46),
+}
+
+
+def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace):
+    """tolerances: {(quantity, 'mean'|'amplitude'|'frequency'): relative tolerance}."""
+    case = cc.Case(run_file, config="couplet-config.xml", quick_max_time=0.1)
+    case.participant("Fluid", "couplet-fluid", [fluid_case, "--adapter", "adapter.yml"], cwd="fluid")
+    case.participant("Solid", "couplet-solid", [solid_deck, "--adapter", "adapter.yml"], cwd="solid")
+
+    def report(run):
+        t, ux, uy = run.column("solid/couplet-Solid-watchpoint-A.log", "Time", "Displacement0", "Displacement1")
+        tf, drag, lift = run.column(f"fluid/{results}/forces-obstacle.csv", "time", "fx", "fy")
+        series = {"u_x(A)": (t, ux), "u_y(A)": (t, uy), "drag": (tf, drag), "lift": (tf, lift)}
+        if run.quick:
+            quick_report(run, series, quick_trace)
+        else:
+            full_report(run, series, tolerances)
+        plots(run, series)
+        run.plot_coupling_logs("Solid")
+
+    case.report = report
+    return case
+
+
+def full_report(run, series, tolerances):
+    lines = ["Turek-Hron FSI3, last period (mean +- amplitude [frequency]):"]
+    for name, (t, y) in series.items():
+        mean, amplitude = run.mean_amplitude(t, y)
+        f = run.frequency(t, y)
+        scale, unit = (1e3, "mm") if name.startswith("u_") else (1.0, "N/m")
+        ref = FEATFLOW[name]
+        lines.append(f"  {name:7s} {scale * mean:9.4g} +- {scale * amplitude:8.4g} [{f:6.4g} Hz]   Featflow "
+                     f"{scale * ref[0]:9.4g} +- {scale * ref[1]:8.4g} [{ref[2]:6.4g} Hz] ({unit})")
+        for what, value, reference in (("mean", mean, ref[0]), ("amplitude", amplitude, ref[1]),
+                                       ("frequency", f, ref[2])):
+            tolerance = tolerances.get((name, what))
+            if tolerance is not None:
+                run.compare(f"{name} {what}", value * (scale if what != "frequency" else 1.0),
+                            reference * (scale if what != "frequency" else 1.0),
+                            unit="Hz" if what == "frequency" else unit, tolerance=tolerance)
+    run.note("\n".join(lines))
+
+
+def quick_report(run, series, trace_file):
+    """The last value of each series against the stored trace of the same --quick run."""
+    with open(run.path(trace_file)) as f:
+        rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
+    stored = {k: float(rows[-1][k]) for k in rows[-1]}
+    for name, column in (("u_y(A)", "uy"), ("drag", "drag"), ("lift", "lift")):
+        t, y = series[name]
+        if abs(t[-1] - stored["time"]) > 1e-9:
+            raise ValueError(f"the run ended at t = {t[-1]}, the stored trace {trace_file} at {stored['time']}")
+        run.compare(f"{name} at t = {t[-1]:g}", y[-1], stored[column], tolerance=0.05)
+
+
+def plots(run, series):
+    for name, png, scale, unit in (("u_y(A)", "fsi3-uy.png", 1e3, "mm"), ("u_x(A)", "fsi3-ux.png", 1e3, "mm"),
+                                   ("drag", "fsi3-drag.png", 1.0, "N/m"), ("lift", "fsi3-lift.png", 1.0, "N/m")):
+        t, y = series[name]
+        mean, amplitude, _ = FEATFLOW[name]
+        ends = [t[0], t[-1]]
+        run.plot(png, "t (s)", f"{name} ({unit})",
+                 [("couplet", t, [scale * v for v in y]),
+                  ("Featflow max", ends, [scale * (mean + amplitude)] * 2),
+                  ("Featflow min", ends, [scale * (mean - amplitude)] * 2)],
+                 title=f"Turek-Hron FSI3: {name}")
