@@ -96,8 +96,11 @@ class _Progress:
         self.last_print, self.printed_done, self.pending = time.monotonic(), -1, False
         self.columns = {}
         self.residuals = {}
+        self.last_line = None
         if participant is None:
             self.sources = []
+        elif info["scheme"] == "standalone":
+            self.sources = [("last", _Tail(participant.log))]
         elif info["implicit"]:
             base = os.path.join(participant.cwd, f"couplet-{participant.name}-")
             self.sources = [("iterations", _Tail(base + "iterations.log")),
@@ -109,6 +112,9 @@ class _Progress:
         done = self.done
         for kind, tail in self.sources:
             for line in tail.lines():
+                if kind == "last":
+                    self.last_line = line.strip() or self.last_line
+                    continue
                 self._parse(kind, line.split())
                 if kind == "console":
                     m = _WINDOW_DONE.search(line)
@@ -141,6 +147,8 @@ class _Progress:
             self.residuals[int(row["TimeWindow"])] = max(measures, default=None)
 
     def line(self, elapsed):
+        if self.info["scheme"] == "standalone":
+            return f"elapsed {_hms(elapsed)}" + (f"  {self.last_line}" if self.last_line else "")
         if self.done == 0:
             return f"waiting for the first time window  elapsed {_hms(elapsed)}"
         parts = [f"window {self.done}" + (f"/{self.total}" if self.total else "")]
@@ -175,6 +183,8 @@ class _Progress:
         elif self.total:
             step = max(self.total / 10.0, 1.0)
             due = int(self.done / step) > int(max(self.printed_done, 0) / step) or self.printed_done < 0 < self.done
+        elif self.info["scheme"] == "standalone":
+            due = now - self.last_print >= 30.0
         else:
             due = self.done != self.printed_done and now - self.last_print >= 30.0
         if due or now - self.last_print >= 300.0:
@@ -211,12 +221,14 @@ def _time_breakdown(path):
 
 
 class Case:
-    """A coupled case: its folder (of the run script), coupling config and participants."""
+    """A coupled case: its folder (of the run script), coupling config and participants.
+    config=None: a single-solver case (one participant run standalone, no coupling); its
+    --quick version is the participant's quick_args."""
 
     def __init__(self, run_file, config="couplet-config.xml", quick_max_time=None):
         self.dir = os.path.dirname(os.path.abspath(run_file))
         self.name = os.path.basename(self.dir)
-        self.config = os.path.join(self.dir, config)
+        self.config = os.path.join(self.dir, config) if config is not None else None
         self.quick_max_time = quick_max_time
         self.participants = []
         self.report = None  #: function(run) called after all participants succeeded
@@ -298,6 +310,8 @@ class Case:
         if not os.path.isdir(build):
             raise CaseError(f"build directory {build} not found; build first: tools/build.sh")
         self._find_executables(build)
+        if self.config is None:
+            return self._standalone(args)
         if not os.path.isfile(self.config):
             raise CaseError(f"coupling config {self.config} not found")
         config = self.config
@@ -337,6 +351,25 @@ class Case:
         if args.quick and not args.keep and code == 0:
             os.remove(config)
         return code
+
+    def _standalone(self, args):
+        """A single-solver case: its one participant, no coupling config."""
+        if len(self.participants) != 1:
+            raise CaseError("a case without coupling config runs exactly one participant")
+        p = self.participants[0]
+        if args.quick and p.quick_args is None:
+            raise CaseError("this case has no --quick version (participant(..., quick_args=...))")
+        p.command = [p.resolved] + [str(x) for x in (p.quick_args if args.quick else p.args)]
+        info = {"scheme": "standalone", "implicit": False, "first": None, "second": p.name, "max_time": None,
+                "window_size": None, "windows": None, "max_windows": None, "exchange_directories": []}
+        print(f"case {self.name}: {p.name} standalone" + (" (--quick)" if args.quick else ""))
+        print(f"  {p.name}: {' '.join(p.command)}  > {os.path.relpath(p.log, self.dir)}")
+        self.summary[0] += ", standalone"
+        start = time.monotonic()
+        code, progress = self._run(args, info)
+        if code != 0:
+            return code
+        return self._report(Run(self, args.quick, None, info, time.monotonic() - start), progress)
 
     def _clean(self, info):
         """Removes the previous run's coupling logs and rendezvous directories."""

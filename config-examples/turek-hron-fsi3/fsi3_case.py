@@ -23,11 +23,15 @@ FEATFLOW = {
 }
 
 
-def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace):
-    """tolerances: {(quantity, 'mean'|'amplitude'|'frequency'): relative tolerance}."""
-    case = cc.Case(run_file, config="couplet-config.xml", quick_max_time=0.1)
-    case.participant("Fluid", "couplet-fluid", [fluid_case, "--adapter", "adapter.yml"], cwd="fluid")
-    case.participant("Solid", "couplet-solid", [solid_deck, "--adapter", "adapter.yml"], cwd="solid")
+def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace, config="couplet-config.xml"):
+    """tolerances: {(quantity, 'mean'|'amplitude'|'frequency'): relative tolerance};
+    quick_trace: the stored trace of the --quick run (None: no --quick version)."""
+    case = cc.Case(run_file, config=config, quick_max_time=0.1 if quick_trace else None)
+    # --config: the case's coupling configuration (or its --quick copy) instead of adapter.yml's.
+    case.participant("Fluid", "couplet-fluid", [fluid_case, "--adapter", "adapter.yml", "--config", cc.CONFIG],
+                     cwd="fluid")
+    case.participant("Solid", "couplet-solid", [solid_deck, "--adapter", "adapter.yml", "--config", cc.CONFIG],
+                     cwd="solid")
 
     def report(run):
         t, ux, uy = run.column("solid/couplet-Solid-watchpoint-A.log", "Time", "Displacement0", "Displacement1")
@@ -44,11 +48,31 @@ def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace
     return case
 
 
+def last_period(run, t, y, period):
+    """Mean and amplitude as Turek-Hron state them, (max + min) / 2 and (max - min) / 2, over
+    the last @p period of the run, and the frequency from the up-crossings of the mean there
+    (the force histories carry small high-frequency wiggles that local extrema would pick)."""
+    start = t[-1] - period
+    window = [v for s, v in zip(t, y) if s >= start]
+    hi, lo = max(window), min(window)
+    mean = 0.5 * (hi + lo)
+    # Up-crossings of the mean over the last 4 periods, each counted once per period.
+    crossings = []
+    for (t0, y0), (t1, y1) in zip(zip(t, y), zip(t[1:], y[1:])):
+        if t0 >= t[-1] - 4 * period and y0 < mean <= y1:
+            tc = t0 + (mean - y0) / (y1 - y0) * (t1 - t0)
+            if not crossings or tc - crossings[-1] > 0.5 * period:
+                crossings.append(tc)
+    f = (len(crossings) - 1) / (crossings[-1] - crossings[0]) if len(crossings) > 1 else float("nan")
+    return mean, 0.5 * (hi - lo), f
+
+
 def full_report(run, series, tolerances):
     lines = ["Turek-Hron FSI3, last period (mean +- amplitude [frequency]):"]
+    t, uy = series["u_y(A)"]
+    period = run.period(t, uy, last_n=2, method="crossings")   # of u_y(A) and lift; u_x and drag: half
     for name, (t, y) in series.items():
-        mean, amplitude = run.mean_amplitude(t, y)
-        f = run.frequency(t, y)
+        mean, amplitude, f = last_period(run, t, y, period if name in ("u_y(A)", "lift") else 0.5 * period)
         scale, unit = (1e3, "mm") if name.startswith("u_") else (1.0, "N/m")
         ref = FEATFLOW[name]
         lines.append(f"  {name:7s} {scale * mean:9.4g} +- {scale * amplitude:8.4g} [{f:6.4g} Hz]   Featflow "
@@ -68,11 +92,15 @@ def quick_report(run, series, trace_file):
     with open(run.path(trace_file)) as f:
         rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
     stored = {k: float(rows[-1][k]) for k in rows[-1]}
-    for name, column in (("u_y(A)", "uy"), ("drag", "drag"), ("lift", "lift")):
+    # The start: drag grows with the inflow; u_y(A) and lift are still small (lift is at the
+    # level of the solver tolerances, so it gets an absolute band).
+    for name, column, tolerance, relative, unit in (("u_y(A)", "uy", 0.10, True, "m"), ("drag", "drag", 0.05, True, "N/m"),
+                                                    ("lift", "lift", 1.0, False, "N/m")):
         t, y = series[name]
         if abs(t[-1] - stored["time"]) > 1e-9:
             raise ValueError(f"the run ended at t = {t[-1]}, the stored trace {trace_file} at {stored['time']}")
-        run.compare(f"{name} at t = {t[-1]:g}", y[-1], stored[column], tolerance=0.05)
+        run.compare(f"{name} at t = {t[-1]:g}", y[-1], stored[column], unit=unit, tolerance=tolerance,
+                    relative=relative)
 
 
 def plots(run, series):

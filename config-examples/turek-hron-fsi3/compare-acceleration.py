@@ -1,0 +1,114 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
+"""Compares the acceleration methods on Turek-Hron FSI3 (the table of figure 2.5 of the seed
+study, extended): the same windows from the start, once per method, on the coarse case
+(./run's inputs) or the medium one (--level medium), and prints per method the mean and largest
+number of coupling iterations per window (after the first window), the windows that did not
+converge within max-iterations, and the wall time.
+
+    ./compare-acceleration.py [--level coarse|medium] [--windows N] [--methods a,b,..] [--build DIR]
+
+Methods (the coupling config's <acceleration:...> replaced, everything else as in the case):
+  constant   relaxation 0.02 (FSI3's added mass makes larger factors diverge)
+  aitken     initial relaxation 0.05
+  IQN-ILS    as the case: residual-sum preconditioner, QR2 filter 1e-3, 50 iterations and
+             10 windows reused
+  IQN-IMVJ   the same data, preconditioner and filter, no windows reused (the multi-vector
+             Jacobian carries the history)
+A method that fails (diverges: a solver error) is reported as such. The configs are written as
+couplet-config.accel-<method>.xml next to the case's; results in acceleration-summary.txt.
+"""
+import argparse
+import os
+import re
+import sys
+import time
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import couplet_case as cc
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+DATA = '<data name="Displacement" mesh="Solid-Mesh" />\n      <data name="Force" mesh="Solid-Mesh" />'
+PRECONDITIONER = '<preconditioner type="residual-sum" />'
+METHODS = {
+    "constant": '<acceleration:constant>\n      <relaxation value="0.02" />\n    </acceleration:constant>',
+    "aitken": f'<acceleration:aitken>\n      {DATA}\n      {PRECONDITIONER}\n'
+              '      <initial-relaxation value="0.05" />\n    </acceleration:aitken>',
+    "IQN-ILS": None,  # the case's own block
+    "IQN-IMVJ": f'<acceleration:IQN-IMVJ>\n      {DATA}\n      {PRECONDITIONER}\n'
+                '      <initial-relaxation value="0.1" />\n      <max-used-iterations value="50" />\n'
+                '      <time-windows-reused value="0" />\n      <filter type="QR2" limit="1e-3" />\n'
+                '    </acceleration:IQN-IMVJ>',
+}
+LEVELS = {"coarse": ("couplet-config.xml", "fluid-coarse.yml", "flap-coarse.inp"),
+          "medium": ("couplet-config-medium.xml", "fluid-medium.yml", "flap-medium.inp")}
+
+
+def variant(base, method, max_time):
+    text = open(os.path.join(HERE, base)).read()
+    block = re.search(r"<acceleration:[\w-]+>.*?</acceleration:[\w-]+>", text, re.S)
+    if not block:
+        raise SystemExit(f"{base}: no <acceleration:...> block to replace")
+    if METHODS[method]:
+        text = text[:block.start()] + METHODS[method] + text[block.end():]
+    text, n = re.subn(r'(<max-time value=")[^"]*(")', rf"\g<1>{max_time!r}\g<2>", text)
+    if n != 1:
+        raise SystemExit(f"{base}: expected one <max-time value=...>")
+    name = f"couplet-config.accel-{method}.xml"
+    with open(os.path.join(HERE, name), "w") as f:
+        f.write(text)
+    return name
+
+
+def run_method(method, level, windows, build):
+    config, fluid, solid = LEVELS[level]
+    window = cc.read_coupling_config(os.path.join(HERE, config))["window_size"]
+    name = variant(config, method, windows * window)
+    case = cc.Case(os.path.join(HERE, "run"), config=name)
+    case.participant("Fluid", "couplet-fluid", [fluid, "--adapter", "adapter.yml", "--config", cc.CONFIG], cwd="fluid")
+    case.participant("Solid", "couplet-solid", [solid, "--adapter", "adapter.yml", "--config", cc.CONFIG], cwd="solid")
+    stats = {}
+
+    def report(run):
+        w, its, conv = run.column("solid/couplet-Solid-iterations.log", "TimeWindow", "Iterations", "Convergence")
+        later = [i for k, i in zip(w, its) if k > 1] or its
+        stats.update(windows=len(w), mean=sum(later) / len(later), max=max(later),
+                     unconverged=sum(1 for c in conv if c == 0))
+
+    case.report = report
+    start = time.monotonic()
+    code = case.main(["--build", build] if build else [])
+    stats["wall"] = time.monotonic() - start
+    stats["ok"] = code == 0 and "windows" in stats
+    return stats
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--level", choices=sorted(LEVELS), default="coarse")
+    ap.add_argument("--windows", type=int, default=1000, help="time windows from the start (default 1000)")
+    ap.add_argument("--methods", default=",".join(METHODS), help="comma-separated, of " + ", ".join(METHODS))
+    ap.add_argument("--build", help="build directory (default <repo>/build)")
+    args = ap.parse_args()
+    methods = [m.strip() for m in args.methods.split(",") if m.strip()]
+    unknown = [m for m in methods if m not in METHODS]
+    if unknown:
+        ap.error(f"unknown method(s) {', '.join(unknown)}; choose from {', '.join(METHODS)}")
+    results = {m: run_method(m, args.level, args.windows, args.build) for m in methods}
+    lines = [f"Turek-Hron FSI3 ({args.level}), windows 1-{args.windows} from the start, parallel-implicit, "
+             "relative convergence 1e-3 on force and displacement",
+             f"{'method':10s} {'windows':>8s} {'mean it.':>9s} {'max it.':>8s} {'not conv.':>10s} {'wall s':>9s}"]
+    for m, s in results.items():
+        if s["ok"]:
+            lines.append(f"{m:10s} {s['windows']:8d} {s['mean']:9.2f} {s['max']:8.0f} {s['unconverged']:10d} "
+                         f"{s['wall']:9.1f}")
+        else:
+            lines.append(f"{m:10s} {'failed (diverged or solver error; see fluid/Fluid.log, solid/Solid.log)':>48s}"
+                         f" {s['wall']:9.1f}")
+    print("\n" + "\n".join(lines))
+    with open(os.path.join(HERE, "acceleration-summary.txt"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    main()
