@@ -7,6 +7,7 @@ set(COUPLET_PUBLIC_HEADERS
   include/couplet/Error.hpp
   include/couplet/Export.hpp
   include/couplet/Participant.hpp
+  include/couplet/TimeBreakdown.hpp
   include/couplet/couplet.h
   include/couplet/span.hpp)
 install(FILES ${COUPLET_PUBLIC_HEADERS} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/couplet)

@@ -23,6 +23,7 @@
 /// and the remedy. When a call fails after the peer connected, the peer is told.
 #include <couplet/Error.hpp>
 #include <couplet/Export.hpp>
+#include <couplet/TimeBreakdown.hpp>
 #include <couplet/span.hpp>
 
 #include <memory>
@@ -90,6 +91,10 @@ public:
   /// @pre 0 <= relativeReadTime <= getMaxTimeStepSize()
   void readData(std::string_view meshName, std::string_view dataName, span<const VertexID> ids,
                 double relativeReadTime, span<double> values) const;
+
+  /// Couplet extension: where this participant's time in the library went so far (also
+  /// after finalize(), which logs it).
+  TimeBreakdown timeBreakdown() const;
 
 private:
   std::unique_ptr<ParticipantImpl> _impl;

@@ -71,6 +71,7 @@ void CouplingScheme::exchangeInitialData() {
   };
   auto receiveInitial = [&] {
     if (receiveInit.empty()) return;
+    const util::Stopwatch clock;
     _channel.receiveWith([&](com::ByteReader &in) {
       COUPLET_CHECK(in.readU32() == InitialData && in.readI32() == 0 && in.readI32() == 0,
                     "participant '" << _settings.peerName << "' sent window data where initial data were "
@@ -80,6 +81,7 @@ void CouplingScheme::exchangeInitialData() {
       for (auto *d : receiveInit) readSamples(in, *d);
       in.expectEnd();
     });
+    _communicationSeconds += clock.seconds();
   };
   // The first sends before it receives, the second the other way round: never both
   // blocked in a large send.
@@ -127,7 +129,9 @@ void CouplingScheme::sendMessage(com::ByteWriter header, const std::vector<Coupl
     parts.push_back({order[i]->values.data(), static_cast<std::size_t>(order[i]->values.size()) * sizeof(double)});
     parts.push_back({heads[i + 1].bytes().data(), heads[i + 1].bytes().size()});
   }
+  const util::Stopwatch clock;
   _channel.sendParts(parts);
+  _communicationSeconds += clock.seconds();
 }
 
 void CouplingScheme::readSamples(com::ByteReader &in, CouplingData &data) const {
@@ -154,6 +158,7 @@ void CouplingScheme::sendData(const std::vector<CouplingData *> &list, bool with
 
 std::uint32_t CouplingScheme::receiveData(const std::vector<CouplingData *> &list) {
   std::uint32_t verdict = 0;
+  const util::Stopwatch clock;
   _channel.receiveWith([&](com::ByteReader &in) {
     const std::uint32_t kind = in.readU32();
     const int window = in.readI32();
@@ -173,6 +178,7 @@ std::uint32_t CouplingScheme::receiveData(const std::vector<CouplingData *> &lis
     for (auto *d : list) readSamples(in, *d);
     in.expectEnd();
   });
+  _communicationSeconds += clock.seconds();
   return verdict;
 }
 
@@ -230,6 +236,12 @@ void CouplingScheme::completeWindow() {
 }
 
 bool CouplingScheme::measureAndAccelerate() {
+  const util::Stopwatch clock;
+  struct AddOnExit {  // every return path, also the strict-measure error
+    double &total;
+    const util::Stopwatch &clock;
+    ~AddOnExit() { total += clock.seconds(); }
+  } add{_accelerationSeconds, clock};
   bool all = true, oneSuffices = false;
   for (auto &m : _measures) {
     m->measure(m->data().previousIteration(), m->data().waveform().last());

@@ -68,6 +68,9 @@ public:
   double windowStart() const { return _windowStart; }
   int windowIndex() const { return _window; }
   int nonConvergedWindows() const { return _nonConvergedWindows; }
+  /// Wall seconds in communication (send, receive, waiting) and in measures + acceleration.
+  double communicationSeconds() const { return _communicationSeconds; }
+  double accelerationSeconds() const { return _accelerationSeconds; }
 
 private:
   /// @param withVerdict append whether to move on and whether the window converged
@@ -98,6 +101,8 @@ private:
   Eigen::VectorXd _accX;       ///< acceleration input of this iteration (work vector)
   Eigen::VectorXd _accValues;  ///< H(x) in, next input out (work vector)
   std::unique_ptr<IterationLogs> _logs;
+  double _communicationSeconds = 0.0;
+  double _accelerationSeconds = 0.0;
 
   double _time = 0.0;
   double _windowStart = 0.0;

@@ -273,6 +273,7 @@ void ParticipantImpl::computeMappings() {
     } catch (const Error &e) {
       throw Error(mc.where.str() + ": " + e.what());
     }
+    _mappingSeconds += clock.seconds();
     COUPLET_INFO(_log, "computed " << mapping::constraintName(m->constraint()) << " " << method << " mapping "
                                    << mc.from << " -> " << mc.to << " (" << input.vertexCount() << " -> "
                                    << output.vertexCount() << " vertices) in " << clock.seconds() << " s");
@@ -357,6 +358,7 @@ void ParticipantImpl::buildScheme() {
 }
 
 void ParticipantImpl::storeWrittenSamples(double time) {
+  const util::Stopwatch clock;
   for (auto &[key, d] : _slots) {
     if (!d->isWrite) continue;
     for (const auto &m : _mappings) {
@@ -374,9 +376,11 @@ void ParticipantImpl::storeWrittenSamples(double time) {
       d->waveform.keepLastOnly();
     }
   }
+  _mappingSeconds += clock.seconds();
 }
 
 void ParticipantImpl::mapReadData(double since) {
+  const util::Stopwatch clock;
   for (const auto &m : _mappings) {
     if (m.config->direction != config::MappingDirection::Read) continue;
     for (const auto &r : _me->readData) {
@@ -408,6 +412,7 @@ void ParticipantImpl::mapReadData(double since) {
       }
     }
   }
+  _mappingSeconds += clock.seconds();
 }
 
 void ParticipantImpl::advance(double dt) {
@@ -421,10 +426,24 @@ void ParticipantImpl::advance(double dt) {
 void ParticipantImpl::finalize() {
   requireState(State::Initialized, "finalize()");
   _scheme->finalize();
+  _schemeTimes = timeBreakdown();
+  COUPLET_INFO(_log, "time in the library: mapping " << _mappingSeconds << " s, communication (incl. waiting) "
+                     << _schemeTimes.communication << " s, convergence and acceleration "
+                     << _schemeTimes.acceleration << " s");
   _state = State::Finalized;
   _scheme.reset();
   _channel.reset();
   COUPLET_INFO(_log, "finalized");
+}
+
+TimeBreakdown ParticipantImpl::timeBreakdown() const {
+  TimeBreakdown t = _schemeTimes;
+  if (_scheme) {
+    t.communication = _scheme->communicationSeconds();
+    t.acceleration = _scheme->accelerationSeconds();
+  }
+  t.mapping = _mappingSeconds;
+  return t;
 }
 
 bool ParticipantImpl::isCouplingOngoing() const {

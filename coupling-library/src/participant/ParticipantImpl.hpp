@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #pragma once
+#include <couplet/TimeBreakdown.hpp>
 /// The implementation behind couplet::Participant: builds meshes, data, mappings, the
 /// channel and the coupling scheme from the configuration structs, and checks the API
 /// call order (Constructed -> Initialized -> Finalized).
@@ -49,6 +50,8 @@ public:
   void readData(std::string_view mesh, std::string_view data, span<const VertexID> ids, double relativeReadTime,
                 span<double> values) const;
 
+  TimeBreakdown timeBreakdown() const;
+
   /// Runs `action`; on couplet::Error tells the peer (if connected) before rethrowing.
   template <class F> auto guarded(F &&action) -> decltype(action());
 
@@ -90,6 +93,8 @@ private:
   std::unique_ptr<com::Channel> _channel;
   std::unique_ptr<coupling::CouplingScheme> _scheme;
   std::unique_ptr<participant::ParticipantOutput> _output;
+  double _mappingSeconds = 0.0;
+  TimeBreakdown _schemeTimes; ///< of the scheme, kept when finalize() releases it
 };
 
 template <class F> auto ParticipantImpl::guarded(F &&action) -> decltype(action()) {

@@ -115,12 +115,21 @@ int CouplingLoop::run(const AdapterConfig &config, CoupledSolver &solver, std::o
       << line(", %.2f iterations per window on average (max %.0f)", windows ? double(totalIterations) / windows : 0.0,
               maxIterations)
       << "\n";
-  log << "time breakdown (" << config.participant << ", wall seconds)\n"
-      << line("  solver             %10.2f  %5.1f %%\n", solve, 100.0 * solve / total)
-      << line("  adapter data       %10.2f  %5.1f %%\n", data, 100.0 * data / total)
-      << line("  coupling library   %10.2f  %5.1f %%  (mapping, communication, acceleration, waiting)\n",
-              coupling, 100.0 * coupling / total)
-      << line("  total              %10.2f\n", total);
+  const TimeBreakdown library = participant.timeBreakdown();
+  const double other = std::max(0.0, coupling - library.mapping - library.communication - library.acceleration);
+  auto row = [&](const char *name, double seconds, const char *note = "") {
+    char buffer[256];
+    std::snprintf(buffer, sizeof buffer, "  %-30s %10.2f  %5.1f %%%s\n", name, seconds, 100.0 * seconds / total, note);
+    log << buffer;
+  };
+  log << "time breakdown (" << config.participant << ", wall seconds)\n";
+  row("solver", solve);
+  row("adapter data", data, "  (interface values, checkpoints)");
+  row("mapping", library.mapping);
+  row("communication", library.communication, "  (including waiting for the other participant)");
+  row("convergence and acceleration", library.acceleration);
+  row("coupling library, other", other);
+  row("total", total);
   return windows;
 }
 
