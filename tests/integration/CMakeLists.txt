@@ -161,3 +161,13 @@ endforeach()
 add_subdirectory(mapping)
 add_subdirectory(solid)
 add_subdirectory(fluid)
+# `couplet check` on every coupling configuration shipped in config-examples/ (the issue's
+# "couplet check must pass on every shipped config"); a new case is covered by the glob.
+file(GLOB_RECURSE shipped_configs ${PROJECT_SOURCE_DIR}/config-examples/*couplet-config*.xml)
+list(FILTER shipped_configs EXCLUDE REGEX "\\.(quick|accel-[^.]*)\\.xml$")
+foreach(config ${shipped_configs})
+  file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR}/config-examples ${config})
+  string(REGEX REPLACE "[/.]" "-" name "${name}")
+  add_test(NAME integration.couplet-check-${name} COMMAND $<TARGET_FILE:couplet-tool> check ${config})
+  set_tests_properties(integration.couplet-check-${name} PROPERTIES LABELS integration TIMEOUT 30)
+endforeach()
