@@ -46,7 +46,8 @@ public:
   std::string text(const YAML::Node &map, const std::string &key, const std::string &what) const
   {
     const YAML::Node node = map[key];
-    if (!node.IsScalar() || node.Scalar().empty())
+    // A missing key of a const node is a zombie: only IsDefined() may be asked of it.
+    if (!node.IsDefined() || !node.IsScalar() || node.Scalar().empty())
       fail(node.IsDefined() ? node : map, "'" + key + "' of " + what + " must be a name, e.g. `" + key + ": " +
                                               example(key) + "`");
     return node.Scalar();
@@ -143,6 +144,12 @@ public:
     return c;
   }
 
+  [[noreturn]] void needsInterfaces(const std::string &participant, const YAML::Node &at) const
+  {
+    fail(at, "participant '" + participant + "' needs a list of interfaces, e.g.\n  interfaces:\n    - mesh: " +
+                 participant + "-Mesh\n      patch: flap\n      location: points\n      read-data: [Displacement]");
+  }
+
   static std::string example(const std::string &key)
   {
     if (key == "participant") return "Fluid";
@@ -220,15 +227,16 @@ AdapterConfig readAdapterConfig(const std::string &file, const std::optional<std
     }
     const YAML::Node mine = all[c.participant];
     r.checkKeys(mine, {"interfaces"}, "participant '" + c.participant + "'");
+    // mine is const: assigning its missing key would throw, so check first.
+    if (!mine["interfaces"].IsDefined())
+      r.needsInterfaces(c.participant, mine);
     interfaces = mine["interfaces"];
   } else {
     c.participant = r.text(root, "participant", "the adapter file");
     interfaces = root["interfaces"];
   }
   if (!interfaces.IsDefined() || !interfaces.IsSequence() || interfaces.size() == 0)
-    r.fail(interfaces.IsDefined() ? interfaces : root,
-           "participant '" + c.participant + "' needs a list of interfaces, e.g.\n  interfaces:\n    - mesh: " +
-               c.participant + "-Mesh\n      patch: flap\n      location: points\n      read-data: [Displacement]");
+    r.needsInterfaces(c.participant, interfaces.IsDefined() ? interfaces : root);
   std::set<std::string> meshes;
   for (const auto &entry : interfaces) {
     InterfaceConfig i = r.interface(entry);

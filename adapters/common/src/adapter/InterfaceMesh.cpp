@@ -54,7 +54,11 @@ InterfaceMesh::InterfaceMesh(Participant &participant, const InterfaceConfig &co
     ++_groupSize[it->second];
   }
   _ids.resize(_groupSize.size());
-  participant.setMeshVertices(config.mesh, coordinates, _ids);
+  try {
+    participant.setMeshVertices(config.mesh, coordinates, _ids);
+  } catch (const Error &e) { // e.g. a mesh the participant receives instead of providing
+    throw AdapterError(config.where + ": mesh '" + config.mesh + "': " + e.what());
+  }
 }
 
 void InterfaceMesh::write(Participant &participant, const std::string &data,

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: LGPL-3.0-or-later
+// CommandLine::parse: `INPUT --adapter FILE [--config FILE]` is the coupled run, a command
+// line without --adapter is the solver's own; anything else is refused with the usage.
+#include "AdapterTestSupport.hpp"
+
+#include "adapter/CommandLine.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace couplet::adapter {
+namespace {
+
+using ::testing::HasSubstr;
+using test::adapterErrorOf;
+
+const std::string usage = "INPUT --adapter ADAPTER.yml [--config COUPLING.xml]";
+
+std::string errorOf(const std::vector<std::string> &args)
+{
+  return adapterErrorOf([&] { CommandLine::parse(args); });
+}
+
+TEST(AdapterCommandLine, WithoutAdapterTheSolverRunsStandalone)
+{
+  EXPECT_FALSE(CommandLine::parse({}).has_value());
+  EXPECT_FALSE(CommandLine::parse({"case.yml"}).has_value());
+  EXPECT_FALSE(CommandLine::parse({"case.yml", "--restart", "r.dat"}).has_value());
+  EXPECT_FALSE(CommandLine::parse({"--help"}).has_value());
+}
+
+TEST(AdapterCommandLine, InputAdapterAndConfig)
+{
+  const auto plain = CommandLine::parse({"fluid.yml", "--adapter", "adapter.yml"});
+  ASSERT_TRUE(plain.has_value());
+  EXPECT_EQ(plain->input, "fluid.yml");
+  EXPECT_EQ(plain->adapterFile, "adapter.yml");
+  EXPECT_FALSE(plain->couplingConfig.has_value());
+
+  const auto config = CommandLine::parse({"flap.inp", "--adapter", "../a.yml", "--config", "/x/c.xml"});
+  ASSERT_TRUE(config.has_value());
+  EXPECT_EQ(config->input, "flap.inp");
+  EXPECT_EQ(config->adapterFile, "../a.yml");
+  EXPECT_EQ(config->couplingConfig, std::optional<std::string>("/x/c.xml"));
+
+  const auto swapped = CommandLine::parse({"flap.inp", "--config", "c.xml", "--adapter", "a.yml"});
+  ASSERT_TRUE(swapped.has_value());
+  EXPECT_EQ(swapped->adapterFile, "a.yml");
+  EXPECT_EQ(swapped->couplingConfig, std::optional<std::string>("c.xml"));
+}
+
+TEST(AdapterCommandLine, ConfigWithoutAdapter)
+{
+  EXPECT_EQ(errorOf({"case.yml", "--config", "c.xml"}),
+            "--config replaces the coupling configuration of an adapter file; it needs --adapter ADAPTER.yml");
+}
+
+TEST(AdapterCommandLine, AdapterOrConfigWithoutAFile)
+{
+  EXPECT_EQ(errorOf({"case.yml", "--adapter"}), "--adapter needs a file: " + usage);
+  EXPECT_EQ(errorOf({"case.yml", "--adapter", "--config", "c.xml"}), "--adapter needs a file: " + usage);
+  EXPECT_EQ(errorOf({"case.yml", "--adapter", "a.yml", "--config"}), "--config needs a file: " + usage);
+}
+
+TEST(AdapterCommandLine, UnexpectedArguments)
+{
+  EXPECT_EQ(errorOf({"case.yml", "--adapter", "a.yml", "extra"}),
+            "unexpected argument 'extra' with --adapter: " + usage);
+  // The standalone options do not mix with the coupled run.
+  EXPECT_THAT(errorOf({"case.yml", "--restart", "--adapter", "a.yml"}), HasSubstr("unexpected argument '--restart'"));
+}
+
+TEST(AdapterCommandLine, InputMissing)
+{
+  const std::string message = "the solver's input comes first: " + usage;
+  EXPECT_EQ(errorOf({"--adapter", "a.yml"}), message);
+  EXPECT_EQ(errorOf({"--adapter", "a.yml", "case.yml"}), message);
+}
+
+} // namespace
+} // namespace couplet::adapter
