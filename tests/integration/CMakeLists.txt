@@ -158,6 +158,17 @@ foreach(mode full quick)
   set_tests_properties(integration.solverdummy-case-${mode} PROPERTIES LABELS integration TIMEOUT 90
                        RESOURCE_LOCK solverdummy-case ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endforeach()
+# The coupled cases through their ./run scripts, --quick: couplet-fluid and couplet-solid as two
+# processes, the last values compared with the case's stored trace (reference/). Each writes
+# into its case folder (git-ignored outputs), hence a lock per folder.
+foreach(case perpendicular-flap turek-hron-fsi3)
+  add_test(NAME integration.${case}-quick
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/config-examples/${case}/run --quick --build ${CMAKE_BINARY_DIR}
+                   --timeout 280)
+  set_tests_properties(integration.${case}-quick PROPERTIES LABELS integration TIMEOUT 300
+                       RESOURCE_LOCK ${case}-case ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endforeach()
 add_subdirectory(mapping)
 add_subdirectory(solid)
 add_subdirectory(fluid)
+add_subdirectory(adapter)

@@ -1,0 +1,27 @@
+# SPDX-License-Identifier: LGPL-3.0-or-later
+# couplet-fluid and couplet-solid refuse a bad adapter file or coupled command line before
+# anything runs: exit code 1, and the message names the file:line of the mistake and the fix
+# (expect-error.sh). The inputs are the perpendicular flap's; the adapter files are its own
+# with one key misspelt.
+set(expect ${CMAKE_CURRENT_SOURCE_DIR}/expect-error.sh)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/work)
+set(flap ${PROJECT_SOURCE_DIR}/config-examples/perpendicular-flap)
+add_test(NAME integration.adapter-fluid-bad-key
+         COMMAND ${expect} ${work}/fluid-bad-key
+                 "^couplet-fluid: error: .*/bad-key-fluid\\.yml:12: unknown key 'raed-data' in an interface; did you mean 'read-data'\\?"
+                 $<TARGET_FILE:couplet-fluid> ${flap}/fluid/fluid.yml
+                 --adapter ${CMAKE_CURRENT_SOURCE_DIR}/bad-key-fluid.yml)
+add_test(NAME integration.adapter-solid-bad-key
+         COMMAND ${expect} ${work}/solid-bad-key
+                 "^couplet-solid: error: .*/bad-key-solid\\.yml:9: unknown key 'write-dta' in an interface; did you mean 'write-data'\\?"
+                 $<TARGET_FILE:couplet-solid> ${flap}/solid/flap.inp
+                 --adapter ${CMAKE_CURRENT_SOURCE_DIR}/bad-key-solid.yml)
+add_test(NAME integration.adapter-fluid-config-without-adapter
+         COMMAND ${expect} ${work}/fluid-config-without-adapter "^couplet-fluid: error: --config .* needs --adapter"
+                 $<TARGET_FILE:couplet-fluid> ${flap}/fluid/fluid.yml --config ${flap}/couplet-config.xml)
+add_test(NAME integration.adapter-solid-adapter-without-file
+         COMMAND ${expect} ${work}/solid-adapter-without-file "^couplet-solid: error: --adapter needs a file"
+                 $<TARGET_FILE:couplet-solid> ${flap}/solid/flap.inp --adapter)
+set_tests_properties(integration.adapter-fluid-bad-key integration.adapter-solid-bad-key
+                     integration.adapter-fluid-config-without-adapter integration.adapter-solid-adapter-without-file
+                     PROPERTIES LABELS integration TIMEOUT 30)
