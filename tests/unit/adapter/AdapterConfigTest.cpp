@@ -156,26 +156,34 @@ TEST_F(AdapterConfigTest, CommandLineConfigReplacesTheFilesAsGiven)
   EXPECT_EQ(read("participant: Fluid\ninterfaces:\n" + entry, std::string("c.xml")).couplingConfig, "c.xml");
 }
 
+void expectKinds(const std::vector<DataConfig> &data, const std::vector<std::pair<std::string, DataKind>> &expected)
+{
+  ASSERT_EQ(data.size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(data[i].name, expected[i].first);
+    EXPECT_EQ(data[i].kind, expected[i].second) << expected[i].first;
+  }
+}
+
 TEST_F(AdapterConfigTest, DataKindsFromTheNames)
 {
   const AdapterConfig c = read(coupletLayout(R"(  - mesh: M
     patch: p
     location: points
     read-data: [Force, Force0, Stress, Displacement, DisplacementDelta-Flap, Displacement-Flap, DisplacementDelta]
+    write-data: [Forces0, Displacements0, DisplacementDeltas0]
 )"));
-  const std::vector<std::pair<std::string, DataKind>> expected{
-      {"Force", DataKind::Force},
-      {"Force0", DataKind::Force},
-      {"Stress", DataKind::Stress},
-      {"Displacement", DataKind::Displacement},
-      {"DisplacementDelta-Flap", DataKind::DisplacementDelta},
-      {"Displacement-Flap", DataKind::Displacement},
-      {"DisplacementDelta", DataKind::DisplacementDelta}};
-  ASSERT_EQ(c.interfaces.at(0).read.size(), expected.size());
-  for (std::size_t i = 0; i < expected.size(); ++i) {
-    EXPECT_EQ(c.interfaces[0].read[i].name, expected[i].first);
-    EXPECT_EQ(c.interfaces[0].read[i].kind, expected[i].second) << expected[i].first;
-  }
+  expectKinds(c.interfaces.at(0).read, {{"Force", DataKind::Force},
+                                        {"Force0", DataKind::Force},
+                                        {"Stress", DataKind::Stress},
+                                        {"Displacement", DataKind::Displacement},
+                                        {"DisplacementDelta-Flap", DataKind::DisplacementDelta},
+                                        {"Displacement-Flap", DataKind::Displacement},
+                                        {"DisplacementDelta", DataKind::DisplacementDelta}});
+  // The preCICE CalculiX adapter's names.
+  expectKinds(c.interfaces.at(0).write, {{"Forces0", DataKind::Force},
+                                         {"Displacements0", DataKind::Displacement},
+                                         {"DisplacementDeltas0", DataKind::DisplacementDelta}});
   EXPECT_STREQ(kindName(DataKind::DisplacementDelta), "DisplacementDelta");
   EXPECT_STREQ(kindName(DataKind::Stress), "Stress");
 }
