@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// A fresh directory per test case for the adapter and coupling files the tests write, and
+// A fresh directory per test case (and process) for the adapter and coupling files the tests write, and
 // the message of the AdapterError a call throws.
 #pragma once
 #include "adapter/AdapterError.hpp"
@@ -10,6 +10,8 @@
 #include <fstream>
 #include <functional>
 #include <string>
+
+#include <unistd.h>
 
 namespace couplet::adapter::test {
 
@@ -22,7 +24,8 @@ public:
     for (char &c : name)
       if (c == '/')
         c = '-';
-    _path = std::filesystem::temp_directory_path() / ("couplet-adapter-" + name);
+    // The process id too: test runs of other build trees may run at the same time.
+    _path = std::filesystem::temp_directory_path() / ("couplet-adapter-" + name + "-" + std::to_string(::getpid()));
     std::filesystem::remove_all(_path);
     std::filesystem::create_directories(_path);
   }
