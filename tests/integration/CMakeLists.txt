@@ -144,8 +144,8 @@ set_tests_properties(integration.failure-max-iterations-reported integration.fai
                      integration.failure-peer-never-comes
                      integration.failure-wrong-config-hash integration.failure-stale-rendezvous
                      PROPERTIES LABELS integration TIMEOUT 60)
-# The example case folder through the case runner (tools/couplet_case.py), as tools/demo.sh
-# runs it, and its --quick version (3 windows, the config copy with max-time replaced). Both
+# The solver dummies' case folder through the case runner (tools/couplet_case.py), and its
+# --quick version (3 windows, the config copy with max-time replaced). Both
 # write into config-examples/solverdummy/ (git-ignored), hence the lock.
 foreach(mode full quick)
   set(flag "")
@@ -157,6 +157,17 @@ foreach(mode full quick)
                    --timeout 60)
   set_tests_properties(integration.solverdummy-case-${mode} PROPERTIES LABELS integration TIMEOUT 90
                        RESOURCE_LOCK solverdummy-case ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
+endforeach()
+# The cases through their ./run scripts, --quick: couplet-fluid and couplet-solid as two
+# processes (turek-hron-csm3: couplet-solid alone), the last values compared with the case's
+# stored trace (reference/). Each writes
+# into its case folder (git-ignored outputs), hence a lock per folder.
+foreach(case perpendicular-flap turek-hron-fsi3 turek-hron-csm3)
+  add_test(NAME integration.${case}-quick
+           COMMAND python3 ${PROJECT_SOURCE_DIR}/config-examples/${case}/run --quick --build ${CMAKE_BINARY_DIR}
+                   --timeout 280)
+  set_tests_properties(integration.${case}-quick PROPERTIES LABELS integration TIMEOUT 300
+                       RESOURCE_LOCK ${case}-case ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endforeach()
 add_subdirectory(mapping)
 add_subdirectory(solid)
@@ -171,3 +182,4 @@ foreach(config ${shipped_configs})
   add_test(NAME integration.couplet-check-${name} COMMAND $<TARGET_FILE:couplet-tool> check ${config})
   set_tests_properties(integration.couplet-check-${name} PROPERTIES LABELS integration TIMEOUT 30)
 endforeach()
+add_subdirectory(adapter)
