@@ -32,10 +32,10 @@ import sys
 import threading
 import time
 
-from couplet_post import (Run, extrema, first_max, frequency, mean_amplitude, period, plot,
+from couplet_post import (Run, extrema, first_max, frequency, last_period, mean_amplitude, period, plot,
                           read_columns, read_coupling_config, write_quick_config)
 
-__all__ = ["Case", "Run", "CONFIG", "extrema", "first_max", "period", "frequency",
+__all__ = ["Case", "Run", "CONFIG", "extrema", "first_max", "period", "frequency", "last_period",
            "mean_amplitude", "read_columns", "plot"]
 
 

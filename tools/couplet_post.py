@@ -182,6 +182,29 @@ def mean_amplitude(t, y, t_from=None):
 _terminal = None
 
 
+def last_period(t, y, period, t_end=None):
+    """Mean and amplitude as the Turek-Hron benchmark states them, (max + min) / 2 and
+    (max - min) / 2, over the last `period` before t_end (default: the end of the series),
+    and the frequency from the up-crossings of that mean over the last 4 periods, each
+    counted once per period (force histories carry small high-frequency wiggles that local
+    extrema would pick). Returns (mean, amplitude, frequency)."""
+    _check(t, y)
+    end = t[-1] if t_end is None else t_end
+    window = [v for s, v in zip(t, y) if end - period <= s <= end]
+    if len(window) < 3:
+        raise ValueError(f"last_period: fewer than 3 samples in the last period ({period:g}) before t = {end:g}")
+    hi, lo = max(window), min(window)
+    mean = 0.5 * (hi + lo)
+    crossings = []
+    for (t0, y0), (t1, y1) in zip(zip(t, y), zip(t[1:], y[1:])):
+        if end - 4 * period <= t0 and t1 <= end and y0 < mean <= y1:
+            tc = t0 + (mean - y0) / (y1 - y0) * (t1 - t0)
+            if not crossings or tc - crossings[-1] > 0.5 * period:
+                crossings.append(tc)
+    f = (len(crossings) - 1) / (crossings[-1] - crossings[0]) if len(crossings) > 1 else float("nan")
+    return mean, 0.5 * (hi - lo), f
+
+
 def gnuplot_available():
     """True if the gnuplot command is on PATH."""
     return shutil.which("gnuplot") is not None
@@ -316,6 +339,7 @@ class Run:
     """
     extrema, first_max, period = staticmethod(extrema), staticmethod(first_max), staticmethod(period)
     frequency, mean_amplitude = staticmethod(frequency), staticmethod(mean_amplitude)
+    last_period = staticmethod(last_period)
 
     def __init__(self, case, quick, config, info, wall_time):
         self.case, self.quick, self.dir = case, quick, case.dir

@@ -97,6 +97,21 @@ class SignalTest(unittest.TestCase):
         self.assertEqual(cc.Run.mean_amplitude(t, y), cp.mean_amplitude(t, y))
 
 
+    def test_last_period_ignores_high_frequency_wiggles(self):
+        # A force history: mean 460, amplitude 28 at 10.9 Hz, plus small 300 Hz wiggles that
+        # make local extrema useless.
+        t = [i * 0.0005 for i in range(8001)]
+        y = [460 + 28 * math.sin(2 * math.pi * 10.9 * s) + 0.3 * math.sin(2 * math.pi * 300 * s) for s in t]
+        mean, amplitude, f = cp.last_period(t, y, 1 / 10.9)
+        self.assertAlmostEqual(mean, 460, delta=0.35)
+        self.assertAlmostEqual(amplitude, 28, delta=0.35)
+        self.assertAlmostEqual(f, 10.9, delta=0.01)
+
+    def test_last_period_needs_samples(self):
+        with self.assertRaises(ValueError):
+            cp.last_period([0.0, 1.0], [0.0, 1.0], 0.5)
+
+
 class ColumnTest(unittest.TestCase):
     def write(self, text):
         f = tempfile.NamedTemporaryFile("w", suffix=".csv", delete=False)

@@ -48,31 +48,12 @@ def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace
     return case
 
 
-def last_period(run, t, y, period):
-    """Mean and amplitude as Turek-Hron state them, (max + min) / 2 and (max - min) / 2, over
-    the last @p period of the run, and the frequency from the up-crossings of the mean there
-    (the force histories carry small high-frequency wiggles that local extrema would pick)."""
-    start = t[-1] - period
-    window = [v for s, v in zip(t, y) if s >= start]
-    hi, lo = max(window), min(window)
-    mean = 0.5 * (hi + lo)
-    # Up-crossings of the mean over the last 4 periods, each counted once per period.
-    crossings = []
-    for (t0, y0), (t1, y1) in zip(zip(t, y), zip(t[1:], y[1:])):
-        if t0 >= t[-1] - 4 * period and y0 < mean <= y1:
-            tc = t0 + (mean - y0) / (y1 - y0) * (t1 - t0)
-            if not crossings or tc - crossings[-1] > 0.5 * period:
-                crossings.append(tc)
-    f = (len(crossings) - 1) / (crossings[-1] - crossings[0]) if len(crossings) > 1 else float("nan")
-    return mean, 0.5 * (hi - lo), f
-
-
 def full_report(run, series, tolerances):
     lines = ["Turek-Hron FSI3, last period (mean +- amplitude [frequency]):"]
     t, uy = series["u_y(A)"]
     period = run.period(t, uy, last_n=2, method="crossings")   # of u_y(A) and lift; u_x and drag: half
     for name, (t, y) in series.items():
-        mean, amplitude, f = last_period(run, t, y, period if name in ("u_y(A)", "lift") else 0.5 * period)
+        mean, amplitude, f = run.last_period(t, y, period if name in ("u_y(A)", "lift") else 0.5 * period)
         scale, unit = (1e3, "mm") if name.startswith("u_") else (1.0, "N/m")
         ref = FEATFLOW[name]
         lines.append(f"  {name:7s} {scale * mean:9.4g} +- {scale * amplitude:8.4g} [{f:6.4g} Hz]   Featflow "

@@ -159,10 +159,10 @@ foreach(mode full quick)
                        RESOURCE_LOCK solverdummy-case ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)
 endforeach()
 # The cases through their ./run scripts, --quick: couplet-fluid and couplet-solid as two
-# processes (turek-hron-csm3: couplet-solid alone), the last values compared with the case's
+# processes (turek-hron-csm3, turek-hron-cfd3: one solver alone), the last values compared with the case's
 # stored trace (reference/). Each writes
 # into its case folder (git-ignored outputs), hence a lock per folder.
-foreach(case perpendicular-flap turek-hron-fsi3 turek-hron-csm3)
+foreach(case perpendicular-flap turek-hron-fsi3 turek-hron-csm3 turek-hron-cfd3)
   add_test(NAME integration.${case}-quick
            COMMAND python3 ${PROJECT_SOURCE_DIR}/config-examples/${case}/run --quick --build ${CMAKE_BINARY_DIR}
                    --timeout 280)
