@@ -499,7 +499,7 @@ def find_couplet(given):
     if os.environ.get("COUPLET_FLUID"):
         cands.append(os.environ["COUPLET_FLUID"])
     for b in (os.path.join(ROOT, "build"), os.path.join(os.path.dirname(ROOT), "build")):
-        cands.append(os.path.join(b, "solvers", "fluid", "couplet-fluid"))
+        cands.append(os.path.join(b, "adapters", "couplet-fluid"))
     if shutil.which("couplet-fluid"):
         cands.append(shutil.which("couplet-fluid"))
     for c in cands:

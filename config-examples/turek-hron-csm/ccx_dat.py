@@ -255,9 +255,9 @@ def run_one_core(command, work, log_name=None):
 
 def find_couplet(given):
     """couplet-solid: the given path, else $COUPLET_SOLID, else on PATH, else the build
-    directory of this checkout (build/solvers/solid/couplet-solid)."""
+    directory of this checkout (build/adapters/couplet-solid)."""
     for candidate in (given, os.environ.get("COUPLET_SOLID"), shutil.which("couplet-solid")):
         if candidate:
             return os.path.abspath(candidate) if os.path.exists(candidate) else candidate
     repo = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-    return os.path.join(repo, "build", "solvers", "solid", "couplet-solid")
+    return os.path.join(repo, "build", "adapters", "couplet-solid")

@@ -20,7 +20,7 @@ Exit code 0 when both codes ran and their results were compared, 1 when either f
 (its error is printed with whatever the other side produced), 2 on a usage error.
 
 couplet-solid is taken from --couplet, else $COUPLET_SOLID, else `couplet-solid` on PATH,
-else build/solvers/solid/couplet-solid under the repository root.
+else build/adapters/couplet-solid under the repository root.
 """
 import argparse
 import math

@@ -7,7 +7,7 @@
 #   validate-csm3.sh [COUPLET_SOLID] [WORK_DIR]
 set -eu
 here=$(cd "$(dirname "$0")" && pwd)
-solid=${1:-${COUPLET_SOLID:-$here/../../build/solvers/solid/couplet-solid}}
+solid=${1:-${COUPLET_SOLID:-$here/../../build/adapters/couplet-solid}}
 work=${2:-$(mktemp -d /tmp/csm3-XXXXXX)}
 mkdir -p "$work"
 cp "$here/csm3.inp" "$here/flap-mesh.inp" "$work/"
