@@ -23,8 +23,12 @@ FEATFLOW = {
 }
 
 
-def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace, config="couplet-config.xml"):
-    """tolerances: {(quantity, 'mean'|'amplitude'|'frequency'): relative tolerance};
+def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace, config="couplet-config.xml",
+              stored=None):
+    """tolerances: {(quantity, 'mean'|'amplitude'|'frequency'): relative tolerance} against
+    Featflow (the accuracy goals); stored: instead, a CSV of this case's own last-period
+    statistics (quantity,what,value,tolerance) that the run must reproduce, for a case too
+    coarse for the goals (its errors against Featflow are printed, not judged);
     quick_trace: the stored trace of the --quick run (None: no --quick version)."""
     case = cc.Case(run_file, config=config, quick_max_time=0.1 if quick_trace else None)
     # --config: the case's coupling configuration (or its --quick copy) instead of adapter.yml's.
@@ -40,7 +44,7 @@ def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace
         if run.quick:
             quick_report(run, series, quick_trace)
         else:
-            full_report(run, series, tolerances)
+            full_report(run, series, tolerances, stored)
         plots(run, series)
         run.plot_coupling_logs("Solid")
 
@@ -48,8 +52,16 @@ def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace
     return case
 
 
-def full_report(run, series, tolerances):
+def read_stored(run, path):
+    """{(quantity, what): (value, tolerance)} from a CSV quantity,what,value,tolerance."""
+    with open(run.path(path)) as f:
+        rows = list(csv.DictReader(line for line in f if not line.startswith("#")))
+    return {(r["quantity"], r["what"]): (float(r["value"]), float(r["tolerance"])) for r in rows}
+
+
+def full_report(run, series, tolerances, stored):
     lines = ["Turek-Hron FSI3, last period (mean +- amplitude [frequency]):"]
+    own = read_stored(run, stored) if stored else {}
     t, uy = series["u_y(A)"]
     period = run.period(t, uy, last_n=2, method="crossings")   # of u_y(A) and lift; u_x and drag: half
     for name, (t, y) in series.items():
@@ -58,13 +70,18 @@ def full_report(run, series, tolerances):
         ref = FEATFLOW[name]
         lines.append(f"  {name:7s} {scale * mean:9.4g} +- {scale * amplitude:8.4g} [{f:6.4g} Hz]   Featflow "
                      f"{scale * ref[0]:9.4g} +- {scale * ref[1]:8.4g} [{ref[2]:6.4g} Hz] ({unit})")
+        errors = []
         for what, value, reference in (("mean", mean, ref[0]), ("amplitude", amplitude, ref[1]),
                                        ("frequency", f, ref[2])):
-            tolerance = tolerances.get((name, what))
-            if tolerance is not None:
-                run.compare(f"{name} {what}", value * (scale if what != "frequency" else 1.0),
-                            reference * (scale if what != "frequency" else 1.0),
-                            unit="Hz" if what == "frequency" else unit, tolerance=tolerance)
+            k = 1.0 if what == "frequency" else scale
+            u = "Hz" if what == "frequency" else unit
+            errors.append(f"{what} {100 * (value - reference) / abs(reference):+.1f} %")
+            if (name, what) in tolerances:
+                run.compare(f"{name} {what}", k * value, k * reference, unit=u, tolerance=tolerances[(name, what)])
+            if (name, what) in own:
+                mine, tolerance = own[(name, what)]
+                run.compare(f"{name} {what} (stored run)", k * value, k * mine, unit=u, tolerance=tolerance)
+        lines.append(f"          against Featflow: {', '.join(errors)}")
     run.note("\n".join(lines))
 
 
