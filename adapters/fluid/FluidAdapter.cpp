@@ -113,6 +113,13 @@ void FluidAdapter::restoreCheckpoint()
 
 void FluidAdapter::step(double dt)
 {
+  // The case's end time bounds a coupled run as the deck's step period bounds the solid's:
+  // a case that ends before the coupling is an input error, not something to run past.
+  const auto &time = _run.config().time;
+  if (_run.solver().time() + dt > time.end + 1e-9 * time.step)
+    throw AdapterError(time.where.str() + ": the case ends at time.end = " + std::to_string(time.end) +
+                       " s, before the coupling does (the next step would end at " +
+                       std::to_string(_run.solver().time() + dt) + " s); raise time.end to the coupling's max-time");
   _run.step(dt, false);
   for (Interface &i : _interfaces)
     if (!i.next.empty())
