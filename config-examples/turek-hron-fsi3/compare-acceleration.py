@@ -15,7 +15,9 @@ Methods (the coupling config's <acceleration:...> replaced, everything else as i
              10 windows reused
   IQN-IMVJ   the same data, preconditioner and filter, no windows reused (the multi-vector
              Jacobian carries the history)
-A method that fails (diverges: a solver error) is reported as such. The configs are written as
+The convergence measures are made strict, so a method that fails to converge a window
+within max-iterations (50), or diverges (a solver error), ends its run and is reported as
+failed, with the window it reached. The configs are written as
 couplet-config.accel-<method>.xml next to the case's; results in acceleration-summary.txt.
 """
 import argparse
@@ -51,6 +53,9 @@ def variant(base, method, max_time):
         raise SystemExit(f"{base}: no <acceleration:...> block to replace")
     if METHODS[method]:
         text = text[:block.start()] + METHODS[method] + text[block.end():]
+    # Strict measures: a window that does not converge within max-iterations ends the run,
+    # so a method that cannot keep up is reported as failing instead of crawling on.
+    text = re.sub(r'(<relative-convergence-measure )', r'\g<1>strict="true" ', text)
     text, n = re.subn(r'(<max-time value=")[^"]*(")', rf"\g<1>{max_time!r}\g<2>", text)
     if n != 1:
         raise SystemExit(f"{base}: expected one <max-time value=...>")
@@ -80,6 +85,9 @@ def run_method(method, level, windows, build):
     code = case.main(["--build", build] if build else [])
     stats["wall"] = time.monotonic() - start
     stats["ok"] = code == 0 and "windows" in stats
+    if not stats["ok"]:  # how far it got
+        log = os.path.join(HERE, "solid", "couplet-Solid-iterations.log")
+        stats["reached"] = len(cc.read_columns(log, "TimeWindow")) if os.path.isfile(log) else 0
     return stats
 
 
@@ -103,8 +111,8 @@ def main():
             lines.append(f"{m:10s} {s['windows']:8d} {s['mean']:9.2f} {s['max']:8.0f} {s['unconverged']:10d} "
                          f"{s['wall']:9.1f}")
         else:
-            lines.append(f"{m:10s} {'failed (diverged or solver error; see fluid/Fluid.log, solid/Solid.log)':>48s}"
-                         f" {s['wall']:9.1f}")
+            lines.append(f"{m:10s} failed after {s['reached']} windows (not converged within max-iterations, "
+                         f"or diverged), {s['wall']:.1f} s")
     print("\n" + "\n".join(lines))
     with open(os.path.join(HERE, "acceleration-summary.txt"), "w") as f:
         f.write("\n".join(lines) + "\n")
