@@ -15,7 +15,7 @@ add_test(NAME fluid-case-reference-up-to-date
                  -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/fluid-case-reference.md
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/CheckCaseReference.cmake)
 set_tests_properties(fluid-case-reference-up-to-date PROPERTIES LABELS unit TIMEOUT 30)
-couplet_add_fluid_test(NAME test-fluid-linalg SOURCES LduMatrixTest.cpp LinearSolverTest.cpp
+couplet_add_fluid_test(NAME test-fluid-linalg SOURCES LduMatrixTest.cpp LinearSolverTest.cpp CholeskyPreconditionerTest.cpp
                        SolverControlTest.cpp LinearSolverErrorTest.cpp AmgTest.cpp NoAllocationTest.cpp
                        MeshLaplacianTest.cpp)
 couplet_add_fluid_test(NAME test-fluid-output SOURCES FluidVtuWriterTest.cpp FluidResultSeriesTest.cpp ForcesCsvWriterTest.cpp

@@ -111,7 +111,7 @@ std::string combinationName(const ::testing::TestParamInfo<Combination> &info)
 INSTANTIATE_TEST_SUITE_P(
     Pcg, EveryCombination,
     ::testing::Combine(::testing::Values(Method::Pcg),
-                       ::testing::Values(Prec::None, Prec::Jacobi, Prec::Dic, Prec::Amg),
+                       ::testing::Values(Prec::None, Prec::Jacobi, Prec::Dic, Prec::Amg, Prec::Cholesky),
                        ::testing::Values(Problem::Laplacian3d, Problem::RandomSpd)),
     combinationName);
 

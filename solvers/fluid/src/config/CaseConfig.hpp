@@ -23,7 +23,7 @@ namespace couplet::fluid::config {
 /// Linear solver settings of one equation (OpenFOAM's fvSolution entry).
 struct LinearSolverConfig {
   enum class Method { Pcg, BiCgStab };
-  enum class Preconditioner { None, Jacobi, Dic, Dilu, Amg };
+  enum class Preconditioner { None, Jacobi, Dic, Dilu, Amg, Cholesky };
   Method method = Method::Pcg;
   Preconditioner preconditioner = Preconditioner::Dic;
   double tolerance = 1e-6;         ///< absolute, on OpenFOAM's normalised residual

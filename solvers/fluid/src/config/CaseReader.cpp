@@ -162,10 +162,13 @@ private:
       throw FluidError(lineOf("preconditioner"), "'" + n.path() + "': preconditioner dilu does not go with method "
                                                  "pcg, which needs a symmetric preconditioner; write "
                                                  "`preconditioner: dic` (or `method: bicgstab`)");
-    if (s.method == S::Method::BiCgStab && s.preconditioner == S::Preconditioner::Dic)
-      throw FluidError(lineOf("preconditioner"), "'" + n.path() + "': preconditioner dic does not go with method "
-                                                 "bicgstab (an incomplete Cholesky factorisation needs a symmetric "
-                                                 "matrix); write `preconditioner: dilu`");
+    if (s.method == S::Method::BiCgStab &&
+        (s.preconditioner == S::Preconditioner::Dic || s.preconditioner == S::Preconditioner::Cholesky))
+      throw FluidError(lineOf("preconditioner"), "'" + n.path() + "': preconditioner " +
+                                                 std::string(s.preconditioner == S::Preconditioner::Dic ? "dic"
+                                                                                                        : "cholesky") +
+                                                 " does not go with method bicgstab (a Cholesky factorisation needs "
+                                                 "a symmetric matrix); write `preconditioner: dilu`");
     return s;
   }
 

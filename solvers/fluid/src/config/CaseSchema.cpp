@@ -221,9 +221,10 @@ std::vector<KeySpec> solverKeys(const std::string &method, const std::string &pr
                {"jacobi", value(Solver::Preconditioner::Jacobi), "diagonal scaling", {}},
                {"dic", value(Solver::Preconditioner::Dic), "diagonal incomplete Cholesky (with `pcg`)", {}},
                {"dilu", value(Solver::Preconditioner::Dilu), "diagonal incomplete LU (with `bicgstab`)", {}},
-               {"amg", value(Solver::Preconditioner::Amg), "aggregation algebraic multigrid, coarse levels visited by a K-cycle (Notay), one Gauss-Seidel sweep before and after", {}}})
+               {"amg", value(Solver::Preconditioner::Amg), "aggregation algebraic multigrid, coarse levels visited by a K-cycle (Notay), one Gauss-Seidel sweep before and after", {}},
+               {"cholesky", value(Solver::Preconditioner::Cholesky), "exact sparse LDL^T factorisation (with `pcg`, which then needs one iteration), refactorised only when the matrix values change: for the mesh motion of moderate 2D meshes; memory and time grow quickly with 3D meshes", {}}})
           .byDefault(preconditioner)
-          .describe("The preconditioner: `dic` goes with `pcg` only, `dilu` with `bicgstab` only.");
+          .describe("The preconditioner: `dic` and `cholesky` go with `pcg` only, `dilu` with `bicgstab` only.");
   KeySpec toleranceKey = realKey("tolerance").byDefault(tolerance).atLeast(0).describe(
       "Stop when the residual (normalised as OpenFOAM's) is below this.");
   KeySpec relativeKey = realKey("relative-tolerance").byDefault(relativeTolerance).atLeast(0).below(1).describe(

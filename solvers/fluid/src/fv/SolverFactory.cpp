@@ -25,6 +25,9 @@ std::unique_ptr<linalg::LinearSolver> makeSolver(const config::LinearSolverConfi
   case P::Amg:
     s.preconditioner = linalg::SolverSettings::Preconditioner::Amg;
     break;
+  case P::Cholesky:
+    s.preconditioner = linalg::SolverSettings::Preconditioner::Cholesky;
+    break;
   }
   s.tolerance = config.tolerance;
   s.relativeTolerance = config.relativeTolerance;

@@ -3,6 +3,7 @@
 
 #include "linalg/AmgPreconditioner.hpp"
 #include "linalg/BiCgStabSolver.hpp"
+#include "linalg/CholeskyPreconditioner.hpp"
 #include "linalg/DicPreconditioner.hpp"
 #include "linalg/DiluPreconditioner.hpp"
 #include "linalg/JacobiPreconditioner.hpp"
@@ -54,6 +55,11 @@ std::unique_ptr<Preconditioner> makePreconditioner(const SolverSettings &s,
     return std::make_unique<DiluPreconditioner>(field);
   case P::Amg:
     return std::make_unique<AmgPreconditioner>(field, s.amg);
+  case P::Cholesky:
+    if (s.method != SolverSettings::Method::Pcg)
+      throw FluidError("field " + field + ": the cholesky preconditioner goes with method pcg (symmetric "
+                                          "matrices); use preconditioner dilu or amg with bicgstab");
+    return std::make_unique<CholeskyPreconditioner>(field);
   }
   throw FluidError("field " + field + ": unknown preconditioner; use none, jacobi, dic, "
                                       "dilu or amg");

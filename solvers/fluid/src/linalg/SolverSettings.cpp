@@ -27,6 +27,8 @@ std::string preconditionerName(SolverSettings::Preconditioner preconditioner)
     return "dilu";
   case SolverSettings::Preconditioner::Amg:
     return "amg";
+  case SolverSettings::Preconditioner::Cholesky:
+    return "cholesky";
   }
   return "unknown";
 }

@@ -18,7 +18,8 @@ struct SolverSettings {
     Jacobi, ///< diagonal
     Dic,    ///< diagonal incomplete Cholesky (symmetric matrices)
     Dilu,   ///< diagonal incomplete LU (BiCGStab)
-    Amg     ///< one aggregation-AMG cycle (AmgPreconditioner)
+    Amg,    ///< one aggregation-AMG cycle (AmgPreconditioner)
+    Cholesky ///< exact sparse LDL^T (CholeskyPreconditioner): PCG in one iteration
   };
   Method method = Method::Pcg;
   Preconditioner preconditioner = Preconditioner::Dic;
@@ -42,7 +43,7 @@ struct SolverPerformance {
 
 /// "pcg", "bicgstab": the names used in messages (and in case files).
 std::string methodName(SolverSettings::Method method);
-/// "none", "jacobi", "dic", "dilu", "amg".
+/// "none", "jacobi", "dic", "dilu", "amg", "cholesky".
 std::string preconditionerName(SolverSettings::Preconditioner preconditioner);
 
 } // namespace couplet::fluid::linalg

@@ -6,6 +6,7 @@ list(APPEND COUPLET_FLUID_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/AmgPreconditioner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/BiCgStabSolver.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DenseCoarseSolver.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/CholeskyPreconditioner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DicPreconditioner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/DiluPreconditioner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/GaussSeidelSmoother.cpp
