@@ -126,10 +126,11 @@ TEST(CaseReader, FullCaseEveryField)
   ASSERT_TRUE(c.motion.has_value());
   const MotionConfig &m = *c.motion;
   EXPECT_EQ(m.diffusivity, MotionConfig::Diffusivity::QuadraticInverseDistance);
+  EXPECT_EQ(m.discretisation, MotionConfig::Discretisation::InitialMesh);
   EXPECT_EQ(m.distancePatches, (std::vector<std::string>{"walls", "inlet"}));
   ASSERT_EQ(m.boundary.size(), 4u);
   EXPECT_EQ(m.boundary.at("walls").type, MotionBc::Type::Coupled);
-  expectLine(m.boundary.at("walls").where, path, 44);
+  expectLine(m.boundary.at("walls").where, path, 45);
   EXPECT_EQ(m.boundary.at("inlet").type, MotionBc::Type::Fixed);
   const MotionBc &oscillating = m.boundary.at("outlet");
   EXPECT_EQ(oscillating.type, MotionBc::Type::Oscillating);
@@ -137,14 +138,14 @@ TEST(CaseReader, FullCaseEveryField)
   EXPECT_EQ(oscillating.frequency, 2.0);
   EXPECT_EQ(oscillating.wavelength, 0.5);
   expectVector(oscillating.waveDirection, Vector3d::UnitZ());
-  expectLine(oscillating.where, path, 46);
+  expectLine(oscillating.where, path, 47);
   EXPECT_EQ(m.boundary.at("frontAndBack").type, MotionBc::Type::Empty);
   EXPECT_EQ(m.solver.method, S::Method::BiCgStab);
   EXPECT_EQ(m.solver.preconditioner, S::Preconditioner::Dilu);
   EXPECT_EQ(m.solver.tolerance, 1e-7);
   EXPECT_EQ(m.solver.relativeTolerance, 0.001);
   EXPECT_EQ(m.solver.maxIterations, 300);
-  expectLine(m.solver.where, path, 48);
+  expectLine(m.solver.where, path, 49);
   expectLine(m.where, path, 40);
 
   EXPECT_EQ(c.output.directory, dataPath("cases/out/run1").string());
@@ -152,12 +153,12 @@ TEST(CaseReader, FullCaseEveryField)
   EXPECT_EQ(c.output.restartInterval, 0.5);
   EXPECT_EQ(c.output.forces, (std::map<std::string, std::vector<std::string>>{{"obstacle", {"walls"}},
                                                                                {"inflow", {"inlet"}}}));
-  expectLine(c.output.where, path, 49);
+  expectLine(c.output.where, path, 50);
 
   // every key's line, by dotted path, and the fallback to the parent for one not written
   expectLine(c.lineOf("pimple.relaxation.p"), path, 24);
   expectLine(c.lineOf("boundary"), path, 33);
-  expectLine(c.lineOf("output.forces.inflow"), path, 53);
+  expectLine(c.lineOf("output.forces.inflow"), path, 54);
   expectLine(c.lineOf("mesh-motion.distance-patches"), path, 42);
   expectLine(c.lineOf("solvers.p-final.method"), path, 30);
   expectLine(c.lineOf("no-such-section.key"), path, 1);
@@ -228,6 +229,7 @@ TEST(CaseReader, MotionDefaults)
   ASSERT_TRUE(c.motion);
   const MotionConfig defaults;
   EXPECT_EQ(c.motion->diffusivity, defaults.diffusivity);
+  EXPECT_EQ(c.motion->discretisation, MotionConfig::Discretisation::CurrentMesh);
   EXPECT_EQ(c.motion->distancePatches, std::vector<std::string>{"walls"}); // one name without brackets
   const MotionBc &walls = c.motion->boundary.at("walls");
   EXPECT_EQ(walls.wavelength, 0.0);

@@ -75,6 +75,57 @@ double nearWallDistortion(config::MotionConfig::Diffusivity diffusivity)
   return worst;
 }
 
+/// The displacement of every point after two steps: the bottom's bump of nearWallDistortion
+/// with height h1 on the initial mesh, then, on the mesh moved by it, with height h2.
+std::vector<Eigen::Vector3d> bumpTwice(config::MotionConfig::Discretisation discretisation, double h1, double h2)
+{
+  mesh::PolyMesh mesh = box2d(30, 20, 3.0, 1.0, 0.1);
+  fv::FvGeometry geometry(mesh);
+  config::MotionConfig c = allCoupled(mesh);
+  c.diffusivity = config::MotionConfig::Diffusivity::InverseDistance;
+  c.distancePatches = {"bottom"};
+  c.discretisation = discretisation;
+  c.solver.preconditioner = config::LinearSolverConfig::Preconditioner::Cholesky;
+  for (const char *name : {"left", "right", "top"})
+    c.boundary[name].type = config::MotionBc::Type::Fixed;
+  LaplacianMotion motion(mesh, geometry, c);
+  const std::vector<Eigen::Vector3d> x0 = mesh.points();
+  for (double h : {h1, h2}) {
+    std::vector<Eigen::Vector3d> d;
+    for (int i : motion.patchPoints("bottom")) {
+      const double x = x0[static_cast<std::size_t>(i)].x();
+      d.emplace_back(0.0, x > 1.0 && x < 2.0 ? h * std::sin(M_PI * (x - 1.0)) : 0.0, 0.0);
+    }
+    motion.setPatchDisplacement("bottom", d);
+    mesh.movePoints(motion.solve(geometry, 0.0));
+    geometry.update();
+  }
+  std::vector<Eigen::Vector3d> displacement(x0.size());
+  for (std::size_t i = 0; i < x0.size(); ++i)
+    displacement[i] = mesh.points()[i] - x0[i];
+  return displacement;
+}
+
+TEST(LaplacianMotion, InitialMeshMatrixMakesTheMotionALinearMapOfThePatchDisplacement)
+{
+  using D = config::MotionConfig::Discretisation;
+  // On the initial mesh the result depends only on the last patch displacement, linearly:
+  // 0.15 after 0.05 equals 3 times 0.05 after anything.
+  const auto a = bumpTwice(D::InitialMesh, 0.05, 0.15);
+  const auto b = bumpTwice(D::InitialMesh, 0.10, 0.05);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, (a[i] - 3.0 * b[i]).norm());
+  EXPECT_LT(worst, 1e-9);
+  // On the current mesh the matrix follows the mesh, so the map is not linear.
+  const auto c = bumpTwice(D::CurrentMesh, 0.05, 0.15);
+  const auto e = bumpTwice(D::CurrentMesh, 0.10, 0.05);
+  double difference = 0.0;
+  for (std::size_t i = 0; i < c.size(); ++i)
+    difference = std::max(difference, (c[i] - 3.0 * e[i]).norm());
+  EXPECT_GT(difference, 1e-6);
+}
+
 TEST(LaplacianMotion, InverseDistanceDiffusivityKeepsWallCellsStiffer)
 {
   const double uniform = nearWallDistortion(config::MotionConfig::Diffusivity::Uniform);

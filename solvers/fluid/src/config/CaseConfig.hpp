@@ -156,6 +156,11 @@ struct MotionConfig {
   enum class Diffusivity { Uniform, InverseDistance, QuadraticInverseDistance };
   Diffusivity diffusivity = Diffusivity::InverseDistance;
   std::vector<std::string> distancePatches; ///< the patches the distance is measured from
+  /// The mesh the displacement Laplacian is discretised on: the current one (as OpenFOAM's
+  /// displacementLaplacian; a new matrix every step) or the initial one (one constant
+  /// matrix: a linear map from the patch displacements, factorised once with `cholesky`).
+  enum class Discretisation { CurrentMesh, InitialMesh };
+  Discretisation discretisation = Discretisation::CurrentMesh;
   std::map<std::string, MotionBc> boundary; ///< every non-empty patch of the mesh
   LinearSolverConfig solver;
   SourceLine where;

@@ -251,6 +251,7 @@ private:
   {
     MotionConfig m;
     m.diffusivity = n["diffusivity"].as<MotionConfig::Diffusivity>();
+    m.discretisation = n["matrix"].as<MotionConfig::Discretisation>();
     if (n["distance-patches"].given())
       m.distancePatches = n["distance-patches"].names();
     else if (m.diffusivity != MotionConfig::Diffusivity::Uniform)

@@ -482,6 +482,18 @@ KeySpec motionSection()
               nameListKey("distance-patches")
                   .ifAbsent("required unless `diffusivity: uniform`")
                   .describe("The patches the distance of the diffusivity is measured from."),
+              wordKey("matrix",
+                      {{"current-mesh", value(MotionConfig::Discretisation::CurrentMesh),
+                        "the Laplacian on the current (moved) mesh, a new matrix every step, as OpenFOAM's "
+                        "displacementLaplacian", {}},
+                       {"initial-mesh", value(MotionConfig::Discretisation::InitialMesh),
+                        "the Laplacian (and the cell-to-point interpolation) on the initial mesh: one constant "
+                        "matrix, so the displacement is a fixed linear map of the patch displacements; with "
+                        "`solver: {method: pcg, preconditioner: cholesky}` it is factorised once and each step "
+                        "costs two triangular sweeps. Meshes stay valid for moderate deformations; for very "
+                        "large ones prefer current-mesh", {}}})
+                  .byDefault("current-mesh")
+                  .describe("The mesh the displacement Laplacian is discretised on."),
               mapKey("boundary", displacement)
                   .require("{flap: coupled, walls: fixed}")
                   .describe("One entry per non-`empty` mesh patch (entries for `empty` patches may be left out "

@@ -71,6 +71,10 @@ LaplacianMotion::LaplacianMotion(const mesh::PolyMesh &mesh, const fv::FvGeometr
       _cellDisplacement(mesh, "cellDisplacement", kinds(mesh, config), Eigen::Vector3d::Zero()),
       _pointDisplacement(mesh.points().size(), Eigen::Vector3d::Zero())
 {
+  if (config.discretisation == config::MotionConfig::Discretisation::InitialMesh) {
+    _mesh0 = std::make_unique<mesh::PolyMesh>(mesh);
+    _geometry0 = std::make_unique<fv::FvGeometry>(*_mesh0);
+  }
   const std::size_t nPatches = mesh.patches().size();
   _slipNormal.assign(nPatches, Eigen::Vector3d::Zero());
   _pointRank.assign(mesh.points().size(), 0);
@@ -204,8 +208,10 @@ void LaplacianMotion::prescribed(double t, std::vector<Eigen::Vector3d> &value, 
   }
 }
 
-std::vector<Eigen::Vector3d> LaplacianMotion::solve(const fv::FvGeometry &current, double t)
+std::vector<Eigen::Vector3d> LaplacianMotion::solve(const fv::FvGeometry &moved, double t)
 {
+  // The geometry the equation is discretised on: the current mesh, or the initial one.
+  const fv::FvGeometry &current = _geometry0 ? *_geometry0 : moved;
   const mesh::PolyMesh &mesh = current.mesh();
   std::vector<Eigen::Vector3d> fixed;
   std::vector<char> isSet;

@@ -17,7 +17,8 @@
 namespace couplet::fluid::motion {
 
 /// Mesh motion as OpenFOAM's displacementLaplacian, the solver of the seed study:
-/// the cell displacement solves laplacian(gamma, d) = 0 on the current mesh, with
+/// the cell displacement solves laplacian(gamma, d) = 0 on the current mesh (or, with
+/// `matrix: initial-mesh`, on the initial mesh: one constant matrix), with
 /// gamma = 1 (uniform), 1/r or 1/r^2 (inverse-distance, quadratic inverse-distance; r the
 /// distance of the face centre from the nearest face of the distance patches, taken on the
 /// initial mesh), the patch face values of d interpolated from the prescribed point
@@ -58,6 +59,9 @@ private:
   void prescribed(double t, std::vector<Eigen::Vector3d> &fixedPoint, std::vector<char> &isFixed) const;
 
   std::vector<Eigen::Vector3d> _points0;
+  /// `matrix: initial-mesh`: the initial mesh and its geometry, which solve() discretises on.
+  std::unique_ptr<mesh::PolyMesh> _mesh0;
+  std::unique_ptr<fv::FvGeometry> _geometry0;
   config::MotionConfig _config;
   std::vector<config::MotionBc> _bc;        ///< per patch (Empty for empty patches)
   std::vector<std::string> _patchNames;

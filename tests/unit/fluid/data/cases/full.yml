@@ -40,6 +40,7 @@ boundary:
 mesh-motion:
   diffusivity: quadratic-inverse-distance
   distance-patches: [walls, inlet]
+  matrix: initial-mesh
   boundary:
     walls: coupled
     inlet: fixed
