@@ -46,6 +46,8 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+import foam_mesh  # noqa: E402  (run, write_polymesh)
 DEFAULT_OUTPUT = os.path.join(HERE, "fluid", "flap-channel.msh")
 
 # 1. Geometry (m)
@@ -121,15 +123,6 @@ Physical Surface("front") = Surface In BoundingBox{{{X_IN} - e, -e, -e, {X_OUT} 
 Physical Surface("back") = Surface In BoundingBox{{{X_IN} - e, -e, {depth!r} - e, {X_OUT} + e, {H} + e, {depth!r} + e}};
 Physical Volume("fluid") = Volume{{:}};
 """
-
-
-def run(cmd, **kw):
-    """Runs cmd, returns its stdout; prints its output and exits on failure."""
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
-    if r.returncode != 0:
-        sys.stdout.write(r.stdout)
-        sys.exit(f"make-mesh.py: {' '.join(cmd)} failed (exit code {r.returncode})")
-    return r.stdout
 
 
 def read_msh(path):
@@ -242,42 +235,6 @@ def quad_quality(points, hexes):
     return aspect, non_orth, skew
 
 
-# Just enough of a case for gmshToFoam and checkMesh.
-MINIMAL_SYSTEM = {
-    "controlDict": "application pimpleFoam;\nstartFrom startTime;\nstartTime 0;\nstopAt endTime;\n"
-                   "endTime 0;\ndeltaT 1;\nwriteControl timeStep;\nwriteInterval 1;\n",
-    "fvSchemes": "ddtSchemes {}\ngradSchemes {}\ndivSchemes {}\nlaplacianSchemes {}\n"
-                 "interpolationSchemes {}\nsnGradSchemes {}\n",
-    "fvSolution": "",
-}
-
-
-def checkmesh(msh, case):
-    """gmshToFoam into case/constant/polyMesh, the patch types set, checkMesh; its log."""
-    for tool in ("gmshToFoam", "checkMesh"):
-        if shutil.which(tool) is None:
-            sys.exit(f"make-mesh.py: --foam needs OpenFOAM's {tool} on PATH")
-    env = dict(os.environ)
-    if "WM_PROJECT_DIR" not in env and os.path.isdir("/usr/share/openfoam/etc"):
-        env["WM_PROJECT_DIR"] = "/usr/share/openfoam"   # Debian/Ubuntu `openfoam` package
-    os.makedirs(os.path.join(case, "system"), exist_ok=True)
-    for name, body in MINIMAL_SYSTEM.items():
-        with open(os.path.join(case, "system", name), "w") as f:
-            f.write("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
-                    f"    class dictionary;\n    object {name};\n}}\n" + body)
-    shutil.rmtree(os.path.join(case, "constant", "polyMesh"), ignore_errors=True)
-    run(["gmshToFoam", os.path.abspath(msh), "-case", case], env=env)
-    # gmshToFoam writes every patch as `patch`: set wall and empty types
-    path = os.path.join(case, "constant", "polyMesh", "boundary")
-    text = open(path).read()
-    for name, t in PATCH_TYPES.items():
-        text = re.sub(rf"(\n\s*{name}\s*\n\s*\{{\s*\n\s*type\s+)\w+;", rf"\g<1>{t};", text)
-    open(path, "w").write(text)
-    log = run(["checkMesh", "-case", case], env=env)
-    open(os.path.join(case, "checkMesh.log"), "w").write(log)
-    return log
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--level", choices=LEVELS, default="coarse", help="resolution (default coarse)")
@@ -305,7 +262,7 @@ def main():
         geo = os.path.join(tmp, "flap-channel.geo")
         with open(geo, "w") as f:
             f.write(geo_text(p, a.depth))
-        run(["gmsh", "-3", "-format", "msh22", "-v", "2", geo, "-o", out])
+        foam_mesh.run(["gmsh", "-3", "-format", "msh22", "-v", "2", geo, "-o", out])
     points, hexes, faces = read_msh(out)
     print(f"{out}: {len(hexes)} hexahedra, depth {a.depth:g} m; boundary faces "
           + ", ".join(f"{k} {v}" for k, v in faces.items()))
@@ -319,7 +276,7 @@ def main():
           f"{non_orth:.2f} deg, max skewness {skew:.3f}")
 
     if a.foam:
-        log = checkmesh(out, a.foam)
+        log = foam_mesh.write_polymesh(out, a.foam, PATCH_TYPES)
         stats = {k: re.search(rf"{k}\s*[:=]\s*(\S+)", log) for k in
                  ("Max aspect ratio", "Mesh non-orthogonality Max", "Max skewness")}
         ok = "Mesh OK." in log

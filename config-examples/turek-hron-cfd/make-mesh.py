@@ -26,6 +26,8 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "tools"))
+import foam_mesh  # noqa: E402  (run, write_polymesh)
 GEO = os.path.join(HERE, "turek-hron-cfd.geo")
 
 # 1. Cell counts per level (names as in turek-hron-cfd.geo). Each level is about 1.75x
@@ -71,24 +73,6 @@ def gmsh_numbers(level, depth):
     return p
 
 
-def foam_env():
-    """os.environ, plus WM_PROJECT_DIR=/usr/share/openfoam when it is unset and that folder
-    exists (the Debian/Ubuntu `openfoam` package: its tools find etc/controlDict there)."""
-    env = dict(os.environ)
-    if "WM_PROJECT_DIR" not in env and os.path.isdir("/usr/share/openfoam/etc"):
-        env["WM_PROJECT_DIR"] = "/usr/share/openfoam"
-    return env
-
-
-def run(cmd, **kw):
-    """Runs cmd, returns its stdout; prints its output and exits on failure."""
-    r = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, **kw)
-    if r.returncode != 0:
-        sys.stdout.write(r.stdout)
-        sys.exit(f"make-mesh.py: {' '.join(cmd)} failed (exit code {r.returncode})")
-    return r.stdout
-
-
 def msh_summary(path):
     """(number of hexahedra, {physical name: number of quadrilaterals}) of a Gmsh 2.2 file."""
     names, hexes, faces = {}, 0, {}
@@ -110,61 +94,6 @@ def msh_summary(path):
     return hexes, faces
 
 
-def fix_boundary(path):
-    """Sets the type (and inGroups) of every patch in an OpenFOAM polyMesh/boundary file as
-    PATCH_TYPES says; gmshToFoam writes them all as `patch`."""
-    text = open(path).read()
-
-    def one(m):
-        name, body = m.group(1), m.group(2)
-        t = PATCH_TYPES.get(name)
-        if t is None:
-            sys.exit(f"make-mesh.py: unexpected patch '{name}' in {path} (faces outside the physical surfaces?)")
-        body = re.sub(r"^\s*(type|physicalType|inGroups)\s+[^;]*;\s*\n", "", body, flags=re.M)
-        lines = [f"        type            {t};"]
-        if t != "patch":
-            lines.append(f"        inGroups        1({t});")
-        return f"    {name}\n    {{\n" + "\n".join(lines) + "\n" + body.rstrip() + "\n    }"
-
-    start = re.search(r"^\d+\s*\n\(", text, flags=re.M)  # the list after the FoamFile header
-    if start is None:
-        sys.exit(f"make-mesh.py: no patch list in {path}")
-    head, tail = text[:start.end()], text[start.end():]
-    tail, n = re.subn(r"^[ \t]*(\w+)[ \t]*\n\s*\{\s*\n(.*?)^\s*\}", one, tail, flags=re.M | re.S)
-    if n != len(PATCH_TYPES):
-        sys.exit(f"make-mesh.py: {path} has {n} patches, expected {len(PATCH_TYPES)}")
-    open(path, "w").write(head + tail)
-
-
-# Just enough of a case for gmshToFoam and checkMesh when CASE is not one already.
-MINIMAL_SYSTEM = {
-    "controlDict": "application pimpleFoam;\nstartFrom startTime;\nstartTime 0;\nstopAt endTime;\n"
-                   "endTime 0;\ndeltaT 1;\nwriteControl timeStep;\nwriteInterval 1;\n",
-    "fvSchemes": "ddtSchemes {}\ngradSchemes {}\ndivSchemes {}\nlaplacianSchemes {}\n"
-                 "interpolationSchemes {}\nsnGradSchemes {}\n",
-    "fvSolution": "",
-}
-
-
-def write_polymesh(msh, case):
-    """gmshToFoam into case/constant/polyMesh, patch types, checkMesh. Returns checkMesh's log."""
-    for tool in ("gmshToFoam", "checkMesh"):
-        if shutil.which(tool) is None:
-            sys.exit(f"make-mesh.py: --foam needs OpenFOAM's {tool} on PATH")
-    os.makedirs(os.path.join(case, "system"), exist_ok=True)
-    for name, body in MINIMAL_SYSTEM.items():
-        path = os.path.join(case, "system", name)
-        if not os.path.exists(path):
-            open(path, "w").write("FoamFile\n{\n    version 2.0;\n    format ascii;\n"
-                                  f"    class dictionary;\n    object {name};\n}}\n" + body)
-    shutil.rmtree(os.path.join(case, "constant", "polyMesh"), ignore_errors=True)
-    run(["gmshToFoam", os.path.abspath(msh), "-case", case], env=foam_env())
-    fix_boundary(os.path.join(case, "constant", "polyMesh", "boundary"))
-    log = run(["checkMesh", "-case", case], env=foam_env())
-    open(os.path.join(case, "checkMesh.log"), "w").write(log)
-    return log
-
-
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--level", choices=LEVELS, default="coarse", help="resolution (default coarse)")
@@ -182,7 +111,7 @@ def main():
     cmd = ["gmsh", "-3", "-format", "msh22", "-v", "2", GEO, "-o", out]
     for k, v in gmsh_numbers(a.level, a.depth).items():
         cmd += ["-setnumber", k, repr(v)]
-    run(cmd)
+    foam_mesh.run(cmd)
     hexes, faces = msh_summary(out)
     print(f"{out}: {hexes} hexahedra, depth {a.depth:g}; boundary faces "
           + ", ".join(f"{k} {v}" for k, v in faces.items()))
@@ -191,7 +120,7 @@ def main():
 
     # 3. OpenFOAM polyMesh and checkMesh
     if a.foam:
-        log = write_polymesh(out, a.foam)
+        log = foam_mesh.write_polymesh(out, a.foam, PATCH_TYPES)
         ok = "Mesh OK." in log
         stats = {k: re.search(rf"{k}\s*[:=]\s*(\S+)", log) for k in
                  ("Max aspect ratio", "Mesh non-orthogonality Max", "Max skewness")}

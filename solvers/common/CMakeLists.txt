@@ -9,6 +9,7 @@ add_library(couplet_solver_common STATIC
   src/common/IoError.cpp
   src/common/PvdSeries.cpp
   src/common/RestartTime.cpp
+  src/common/RunGuarded.cpp
   src/common/Suggest.cpp
   src/common/VtuGrid.cpp
   src/common/VtuWriter.cpp

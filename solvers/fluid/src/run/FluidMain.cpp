@@ -13,10 +13,11 @@
 // The couplet-fluid executable (adapters/fluid) calls standalone() without --adapter.
 #include "run/FluidMain.hpp"
 #include "run/FluidRun.hpp"
-#include "util/FluidError.hpp"
 
-#include <optional>
+#include "common/RunGuarded.hpp"
+
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,17 +44,7 @@ const char *usage()
 
 int runGuarded(const std::function<void()> &body)
 {
-  try {
-    body();
-    return 0;
-  } catch (const FluidError &e) {
-    std::cout.flush();
-    std::cerr << "couplet-fluid: error: " << e.what() << "\n";
-  } catch (const std::exception &e) {
-    std::cout.flush();
-    std::cerr << "couplet-fluid: error: " << e.what() << "\n";
-  }
-  return 1;
+  return common::runGuarded("couplet-fluid", body);
 }
 
 int standalone(const std::vector<std::string> &args)

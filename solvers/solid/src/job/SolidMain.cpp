@@ -6,7 +6,8 @@
 #include "job/SolidMain.hpp"
 
 #include "job/SolidJob.hpp"
-#include "util/SolidError.hpp"
+
+#include "common/RunGuarded.hpp"
 
 #include <iostream>
 
@@ -34,17 +35,7 @@ const char *usage()
 
 int runGuarded(const std::function<void()> &body)
 {
-  try {
-    body();
-    return 0;
-  } catch (const SolidError &e) {
-    std::cout.flush();
-    std::cerr << "couplet-solid: error: " << e.what() << "\n";
-  } catch (const std::exception &e) {
-    std::cout.flush();
-    std::cerr << "couplet-solid: error: " << e.what() << "\n";
-  }
-  return 1;
+  return common::runGuarded("couplet-solid", body);
 }
 
 int standalone(const std::string &deck)
