@@ -34,6 +34,10 @@ boundary:
 mesh-motion:
   diffusivity: quadratic-inverse-distance
   distance-patches: [flap]
+  # One constant motion matrix on the initial mesh, factorised once (docs/fluid-case-reference.md):
+  # the motion costs two triangular sweeps per step instead of an AMG solve on the moved mesh.
+  matrix: initial-mesh
+  solver: {method: pcg, preconditioner: cholesky, tolerance: 1e-8}
   boundary: {flap: coupled, cylinder: fixed, inlet: fixed, outlet: fixed, top: fixed, bottom: fixed}
 output:
   directory: results-medium
