@@ -16,7 +16,8 @@
 // SCHEME one of implicit|serial-explicit|parallel-explicit, --tolerance TOL,
 // --stiff (factors 1.5 and 1.2: plain fixed-point iteration diverges), --sleep-ms MS
 // (a slow solver), --fail-at-window N (writes NaN there: the failure tests),
-// --reverse (vertices numbered from the far end, so mappings are not the identity).
+// --reverse (vertices numbered from the far end, so mappings are not the identity),
+// --start-time T (a restarted run: the coupling continues at T, Participant::setStartTime).
 #include <couplet/Participant.hpp>
 
 #include <algorithm>
@@ -51,6 +52,7 @@ struct Options {
   int failAtWindow = 0;  ///< write NaN in this time window (failure tests)
   bool expectInitialData = false;  ///< check that the peer's initial data arrived
   bool reverse = false;            ///< number the vertices from the far end (non-identity mappings)
+  double startTime = -1.0;         ///< >= 0: a restarted run from this time
 };
 
 [[noreturn]] void usage(const char *message) {
@@ -58,6 +60,7 @@ struct Options {
             << "usage: couplet-solverdummy CONFIG SolverOne|SolverTwo [--vertices N] [--substeps K]\n"
             << "       [--check implicit|serial-explicit|parallel-explicit] [--tolerance TOL] [--stiff]\n"
             << "       [--dt DT] [--sleep-ms MS] [--fail-at-window N] [--expect-initial-data]\n"
+            << "       [--start-time T]\n"
             << "       [--reverse]\n";
   std::exit(2);
 }
@@ -81,6 +84,7 @@ Options parse(int argc, char **argv) {
     else if (a == "--dt") o.dt = std::atof(value().c_str());
     else if (a == "--sleep-ms") o.sleepMs = std::atoi(value().c_str());
     else if (a == "--fail-at-window") o.failAtWindow = std::atoi(value().c_str());
+    else if (a == "--start-time") o.startTime = std::atof(value().c_str());
     else if (a == "--help" || a == "-h") usage("help");
     else if (!a.empty() && a[0] == '-') usage(("unknown option " + a).c_str());
     else positional.push_back(a);
@@ -93,6 +97,9 @@ Options parse(int argc, char **argv) {
   if (o.vertices < 1 || o.substeps < 1) usage("--vertices and --substeps must be positive");
   if (!o.check.empty() && o.check != "implicit" && o.check != "serial-explicit" && o.check != "parallel-explicit")
     usage("--check takes implicit, serial-explicit or parallel-explicit");
+  // The explicit checks need the values of the windows before the restart.
+  if (o.startTime >= 0.0 && !o.check.empty() && o.check != "implicit")
+    usage("--start-time checks only with --check implicit");
   return o;
 }
 
@@ -127,7 +134,10 @@ int main(int argc, char **argv) {
         writeValues[static_cast<std::size_t>(i) * comps + c] = me.f(coords[static_cast<std::size_t>(i) * dim], c, 0.0);
     if (participant.requiresInitialData()) participant.writeData(me.mesh, me.writeData, ids, writeValues);
 
-    // 3. Initialize: connect, exchange meshes, compute mappings.
+    // 3. Initialize: connect, exchange meshes, compute mappings. A restarted run starts
+    //    the coupling at its restart time.
+    const double start = opt.startTime >= 0.0 ? opt.startTime : 0.0;
+    if (opt.startTime >= 0.0) participant.setStartTime(start);
     participant.initialize();
     double initialError = 0.0;
     if (opt.expectInitialData) {
@@ -140,10 +150,10 @@ int main(int argc, char **argv) {
     }
 
     // 4. The coupled time loop, with checkpoints as the library asks.
-    double t = 0.0, checkpointTime = 0.0;
+    double t = start, checkpointTime = start;
     int window = 0;
     std::vector<std::vector<double>> writes{std::vector<double>(n, 0.0)};  // w_0 = 0
-    std::vector<double> windowEnds{0.0};
+    std::vector<double> windowEnds{start};
     double maxError = 0.0;
     double windowSize = participant.getMaxTimeStepSize();
     while (participant.isCouplingOngoing()) {

@@ -31,12 +31,19 @@ FluidAdapter::FluidAdapter(const AdapterConfig &config, fluid::run::FluidRun &ru
     for (const DataConfig &d : c.write)
       if (points || d.kind == DataKind::Displacement || d.kind == DataKind::DisplacementDelta)
         unsupported(c, d, false);
+    if (run.restarted())
+      for (const DataConfig &d : c.read)
+        if (d.kind == DataKind::DisplacementDelta)
+          throw AdapterError(c.where + ": interface '" + c.mesh + "' reads " + d.name + " (DisplacementDelta): a "
+                             "restarted couplet-fluid does not know the displacement summed by the earlier run; "
+                             "couple Displacement (absolute) to restart");
     _interfaces.push_back({c, nullptr, {}, {}, {}});
   }
 }
 
 double FluidAdapter::timeStep() const { return _run.config().time.step; }
 double FluidAdapter::time() const { return _run.solver().time(); }
+bool FluidAdapter::restarted() const { return _run.restarted(); }
 
 void FluidAdapter::defineMeshes(Participant &participant)
 {
@@ -126,11 +133,18 @@ void FluidAdapter::step(double dt)
       i.displacement = i.next;
 }
 
-void FluidAdapter::windowComplete() { _run.writeOutput(); }
+void FluidAdapter::windowComplete()
+{
+  // Converged windows only: a restart file holds an accepted state.
+  _run.writeOutput();
+  _run.writeRestartIfDue();
+}
 
 void FluidAdapter::finish()
 {
   _run.writeOutput(true);
+  if (_run.solver().time() != _run.lastRestartTime())
+    _run.writeRestart();
   _run.printSummary();
 }
 

@@ -24,6 +24,7 @@ public:
 
   double timeStep() const override;
   double time() const override;
+  bool restarted() const override;
   void defineMeshes(Participant &participant) override;
   void writeData(Participant &participant) override;
   void readData(const Participant &participant, double relativeTime) override;

@@ -2,7 +2,8 @@
 // couplet-fluid: the incompressible fluid solver, standalone or coupled.
 //
 //   couplet-fluid CASE.yml [--restart [FILE]]                       standalone (solvers/fluid)
-//   couplet-fluid CASE.yml --adapter ADAPTER.yml [--config FILE]    coupled (FluidAdapter)
+//   couplet-fluid CASE.yml --adapter ADAPTER.yml [--config FILE] [--restart [FILE]]
+//                                                                   coupled (FluidAdapter)
 #include "FluidAdapter.hpp"
 #include "adapter/AdapterConfig.hpp"
 #include "adapter/CommandLine.hpp"
@@ -25,7 +26,7 @@ int main(int argc, char **argv)
     return fluid::run::standalone(args);
   return fluid::run::runGuarded([&] {
     const adapter::AdapterConfig config = adapter::readAdapterConfig(coupled->adapterFile, coupled->couplingConfig);
-    fluid::run::FluidRun run(coupled->input, std::cout);
+    fluid::run::FluidRun run(coupled->input, std::cout, coupled->restart);
     adapter::FluidAdapter fluidAdapter(config, run);
     adapter::CouplingLoop::run(config, fluidAdapter, std::cout);
   });

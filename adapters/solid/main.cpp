@@ -5,6 +5,7 @@
 //   couplet-solid JOB.inp --adapter ADAPTER.yml [--config FILE]    coupled (SolidAdapter)
 #include "SolidAdapter.hpp"
 #include "adapter/AdapterConfig.hpp"
+#include "adapter/AdapterError.hpp"
 #include "adapter/CommandLine.hpp"
 #include "adapter/CouplingLoop.hpp"
 
@@ -33,6 +34,9 @@ int main(int argc, char **argv)
     return solid::job::standalone(args[0]);
   }
   return solid::job::runGuarded([&] {
+    if (coupled->restart)
+      throw adapter::AdapterError("couplet-solid cannot restart yet: the structure solver writes no restart files; "
+                                  "run the coupled case from the beginning");
     const adapter::AdapterConfig config = adapter::readAdapterConfig(coupled->adapterFile, coupled->couplingConfig);
     solid::job::SolidJob job(coupled->input, std::cout);
     adapter::SolidAdapter solidAdapter(config, job);

@@ -116,6 +116,11 @@ add_test(NAME integration.outputs
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.sh outputs ${dummy}
                  ${CMAKE_CURRENT_BINARY_DIR}/configs/outputs.xml ${CMAKE_CURRENT_BINARY_DIR}/work/outputs)
 set_tests_properties(integration.outputs PROPERTIES LABELS integration TIMEOUT 60)
+# A restarted run (Participant::setStartTime): the known solution, continued logs, clear errors.
+add_test(NAME integration.restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.sh restart ${dummy}
+                 ${CMAKE_CURRENT_BINARY_DIR}/configs/outputs.xml ${CMAKE_CURRENT_BINARY_DIR}/work/restart)
+set_tests_properties(integration.restart PROPERTIES LABELS integration TIMEOUT 120)
 
 # Failure tests: each must end with a clear error on both sides, never a hang.
 couplet_dummy_config(failure-strict serial-implicit none STRICT)

@@ -7,6 +7,8 @@
 #   stale:  a rendezvous file left by a dead earlier run must not block a new run.
 #   nonconverged: max-iterations without convergence is reported, not fatal.
 #   outputs: watch-point log and VTU export files are written and well-formed.
+#   restart: a run restarted at t = 0.5 (setStartTime) converges to the known solution,
+#            continues the earlier run's logs, and refuses mismatched start times.
 set -uo pipefail
 scenario=$1 dummy=$2 config=$3 work=$4
 rm -rf "$work" && mkdir -p "$work" && cp "$config" "$work/couplet-config.xml"
@@ -101,6 +103,52 @@ names = [a.get('Name') for a in p.find('PointData')]; assert 'Data-One' in names
     done
     python3 -c "import json, sys; d = json.load(open(sys.argv[1])); assert len(d['files']) == 11, len(d['files'])" \
       exports/SolverTwo-Mesh-SolverTwo.vtu.series || fail "the .vtu.series must list init + 10 windows"
+    ;;
+  restart)
+    pair() {  # pair ONE-ARGS -- TWO-ARGS: both dummies; sets rc_one, rc_two
+      local one_args=() two_args=()
+      while [ "$1" != "--" ]; do one_args+=("$1"); shift; done; shift
+      two_args=("$@")
+      timeout 30 "$dummy" couplet-config.xml SolverOne "${one_args[@]}" > SolverOne.log 2>&1 &
+      local one=$!
+      timeout 30 "$dummy" couplet-config.xml SolverTwo "${two_args[@]}" > SolverTwo.log 2>&1; rc_two=$?
+      wait $one; rc_one=$?
+    }
+    pair --check implicit -- --check implicit
+    [ $rc_one -eq 0 ] && [ $rc_two -eq 0 ] || fail "the full run must finish (exit $rc_one, $rc_two)"
+    cp couplet-SolverTwo-watchpoint-Tip.log full-watchpoint.log
+    cp couplet-SolverTwo-iterations.log full-iterations.log
+    # The restart finds the logs of an earlier run that went past t = 0.5 (to t = 1 here).
+    pair --check implicit --start-time 0.5 -- --check implicit --start-time 0.5
+    [ $rc_one -eq 0 ] && [ $rc_two -eq 0 ] || fail "the restarted run must finish (exit $rc_one, $rc_two)"
+    grep -q "check passed" SolverOne.log && grep -q "check passed" SolverTwo.log || fail "restarted run: wrong values"
+    grep -q "5 time windows, t = 1" SolverTwo.log || fail "the restarted run must do windows 6-10 only"
+    python3 - <<'PY' || fail "the logs of the restarted run do not continue the earlier run's"
+import math
+def rows(path):
+    with open(path) as f:
+        return [line.split() for line in f][1:]
+full, restarted = rows("full-watchpoint.log"), rows("couplet-SolverTwo-watchpoint-Tip.log")
+assert len(restarted) == len(full) == 11, (len(full), len(restarted))
+for a, b in zip(full, restarted):
+    assert abs(float(a[0]) - float(b[0])) < 1e-12, (a, b)  # the same times, none twice
+    for x, y in zip(a[1:], b[1:]):
+        assert math.isclose(float(x), float(y), rel_tol=1e-6, abs_tol=1e-9), (a, b)
+full, restarted = rows("full-iterations.log"), rows("couplet-SolverTwo-iterations.log")
+assert [r[0] for r in restarted] == [str(w) for w in range(1, 11)], [r[0] for r in restarted]
+assert restarted[:5] == full[:5], "windows 1-5 must be the earlier run's rows"
+totals = [int(r[1]) for r in restarted]
+assert totals == sorted(totals) and totals[5] > totals[4], totals  # the total iterations go on
+PY
+    pair --start-time 0.5 -- --check implicit
+    [ $rc_one -ne 0 ] && [ $rc_one -ne 124 ] && [ $rc_two -ne 0 ] && [ $rc_two -ne 124 ] \
+      || fail "a restart of one participant only must fail on both sides (exit $rc_one, $rc_two)"
+    grep -q "starts at t = 0.5 (a restart) but 'SolverTwo' at t = 0 (from the beginning); restart both" SolverOne.log \
+      || fail "SolverOne: no clear message on the start times"
+    pair --start-time 0.55 -- --start-time 0.55
+    [ $rc_one -ne 0 ] && [ $rc_one -ne 124 ] || fail "a restart between window ends must fail (exit $rc_one)"
+    grep -q "restarts at t = 0.55, which is not the end of a time window of 0.1 s" SolverOne.log \
+      || fail "no clear message on a restart time between window ends"
     ;;
   *) echo "unknown scenario $scenario"; exit 2 ;;
 esac

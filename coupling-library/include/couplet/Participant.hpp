@@ -92,6 +92,14 @@ public:
   void readData(std::string_view meshName, std::string_view dataName, span<const VertexID> ids,
                 double relativeReadTime, span<double> values) const;
 
+  /// Couplet extension: continue a run that stopped, from the solver's restart state at
+  /// @p time (the end of a time window of the earlier run). The coupling starts at that
+  /// time in the window that follows; watch-point and iteration logs keep the earlier
+  /// run's rows before it. Both participants must restart at the same time: initialize()
+  /// fails otherwise. The acceleration starts without the earlier run's history.
+  /// @pre before initialize(); a fixed <time-window-size value="..."/>
+  void setStartTime(double time);
+
   /// Couplet extension: where this participant's time in the library went so far (also
   /// after finalize(), which logs it).
   TimeBreakdown timeBreakdown() const;

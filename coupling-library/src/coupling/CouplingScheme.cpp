@@ -13,7 +13,7 @@
 namespace couplet::coupling {
 namespace {
 
-enum MessageKind : std::uint32_t { InitialData = 0, WindowData = 1 };
+enum MessageKind : std::uint32_t { InitialData = 0, WindowData = 1, StartTime = 2 };
 enum Verdict : std::uint32_t { MoveOn = 1, Converged = 2 };
 
 bool reached(double time, double end) { return time > end || time::Waveform::sameTime(time, end); }
@@ -23,6 +23,63 @@ bool reached(double time, double end) { return time > end || time::Waveform::sam
 CouplingScheme::CouplingScheme(SchemeSettings settings, com::Channel &channel)
     : _settings(std::move(settings)), _channel(channel) {
   _windowSize = _settings.firstParticipantSetsWindow ? 0.0 : _settings.windowSize;
+  if (_settings.startTime) startAt(*_settings.startTime);
+}
+
+void CouplingScheme::startAt(double t) {
+  COUPLET_CHECK(std::isfinite(t) && t >= 0.0, "restart time " << t << " of participant '" << _settings.localName
+                << "' is not a time >= 0; restart from a restart file the run wrote");
+  COUPLET_CHECK(!_settings.firstParticipantSetsWindow && _windowSize > 0.0,
+                "participant '" << _settings.localName << "' restarts at t = " << t << ", but the time windows "
+                "are set by the first participant; a restart needs a fixed <time-window-size value=\"...\"/>");
+  const double windows = t / _windowSize;
+  const double done = std::round(windows);
+  COUPLET_CHECK(std::abs(windows - done) <= 1e-6 * std::max(1.0, done),
+                "participant '" << _settings.localName << "' restarts at t = " << t << ", which is not the end of "
+                "a time window of " << _windowSize << " s; restart from a state written at the end of a window");
+  COUPLET_CHECK(!_settings.maxTime || !reached(t, *_settings.maxTime),
+                "participant '" << _settings.localName << "' restarts at t = " << t << ", at or after <max-time value=\""
+                << *_settings.maxTime << "\"/>; raise max-time to go on");
+  COUPLET_CHECK(!_settings.maxWindows || done < *_settings.maxWindows,
+                "participant '" << _settings.localName << "' restarts after window " << done << ", at or after <max-time-windows value=\""
+                << *_settings.maxWindows << "\"/>; raise max-time-windows to go on");
+  _time = _windowStart = t;
+  _window = _firstWindow = static_cast<int>(done) + 1;
+}
+
+void CouplingScheme::agreeOnStartTime() {
+  // Both participants must start at the same time: a restart of one and not the other,
+  // or from restart files of different times, would couple different instants.
+  auto send = [&] {
+    com::ByteWriter message;
+    message.writeU32(StartTime).writeDouble(_time);
+    _channel.send(message.bytes());
+  };
+  double peer = 0.0;
+  auto receive = [&] {
+    _channel.receiveWith([&](com::ByteReader &in) {
+      COUPLET_CHECK(in.readU32() == StartTime, "participant '" << _settings.peerName << "' sent data where its "
+                    "start time was expected; both participants must use the same Couplet version");
+      peer = in.readDouble();
+      in.expectEnd();
+    });
+  };
+  if (_settings.isFirst) {
+    send();
+    receive();
+  } else {
+    receive();
+    send();
+  }
+  auto describe = [](double t) {
+    std::ostringstream s;
+    s << "t = " << t << (t > 0.0 ? " (a restart)" : " (from the beginning)");
+    return s.str();
+  };
+  COUPLET_CHECK(time::Waveform::sameTime(peer, _time),
+                "participant '" << _settings.localName << "' starts at " << describe(_time) << " but '"
+                << _settings.peerName << "' at " << describe(peer) << "; restart both participants from restart "
+                "files of the same time (or start both from the beginning)");
 }
 
 void CouplingScheme::setAcceleration(std::unique_ptr<acceleration::Acceleration> acceleration,
@@ -38,12 +95,14 @@ bool CouplingScheme::sendsInitialData() const {
 void CouplingScheme::initialize() {
   COUPLET_ASSERT(!_initialized);
   _initialized = true;
+  agreeOnStartTime();
   if (_settings.implicit) {
     std::vector<const ConvergenceMeasure *> measures;
     if (!_settings.isFirst)
       for (const auto &m : _measures) measures.push_back(m.get());
     _logs = std::make_unique<IterationLogs>(_settings.logDirectory, _settings.localName, measures,
-                                            _acceleration != nullptr);
+                                            _acceleration != nullptr, _firstWindow);
+    if (_firstWindow > 1) _totalIterations = _logs->totalIterationsBefore() + 1;
   }
   exchangeInitialData();
   if (!_settings.isFirst) storeIterations();
@@ -323,8 +382,11 @@ void CouplingScheme::moveToNextWindow() {
   line.precision(3);
   line << ", " << seconds << " s";
   double fraction = -1.0;
-  if (_settings.maxTime && *_settings.maxTime > 0) fraction = _time / *_settings.maxTime;
-  if (_settings.maxWindows) fraction = std::max(fraction, double(_window) / *_settings.maxWindows);
+  // The share of this run's part done: a restarted run counts from its start.
+  const double start = _settings.startTime.value_or(0.0);
+  if (_settings.maxTime && *_settings.maxTime > start) fraction = (_time - start) / (*_settings.maxTime - start);
+  if (_settings.maxWindows)
+    fraction = std::max(fraction, double(_window - _firstWindow + 1) / (*_settings.maxWindows - _firstWindow + 1));
   if (fraction > 0.0 && fraction < 1.0 - 1e-9) line << ", about " << _runClock.seconds() * (1.0 - fraction) / fraction << " s left";
   COUPLET_INFO(_log, line.str());
   _windowClock.restart();

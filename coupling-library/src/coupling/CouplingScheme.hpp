@@ -89,6 +89,8 @@ private:
   void repeatWindow();
   void checkEnd();
   double windowEnd() const { return _windowStart + _windowSize; }
+  void startAt(double time);
+  void agreeOnStartTime();
 
   util::Logger _log{"coupling::CouplingScheme"};
   SchemeSettings _settings;
@@ -108,6 +110,7 @@ private:
   double _windowStart = 0.0;
   double _windowSize = 0.0;
   int _window = 1;
+  int _firstWindow = 1;  ///< the first window of this run (> 1 after a restart)
   int _iteration = 1;
   int _totalIterations = 1;
   int _nonConvergedWindows = 0;

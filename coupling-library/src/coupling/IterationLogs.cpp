@@ -6,8 +6,11 @@ namespace couplet::coupling {
 using util::TableWriter;
 
 IterationLogs::IterationLogs(const std::string &directory, const std::string &participant,
-                             const std::vector<const ConvergenceMeasure *> &measures, bool withAcceleration)
+                             const std::vector<const ConvergenceMeasure *> &measures, bool withAcceleration,
+                             int firstWindow)
     : _measures(measures), _withAcceleration(withAcceleration) {
+  std::optional<double> keepBefore;
+  if (firstWindow > 1) keepBefore = firstWindow - 0.5;
   const std::string prefix = directory + "/couplet-" + participant;
   std::vector<TableWriter::Column> columns{{"TimeWindow", TableWriter::Kind::Int},
                                            {"TotalIterations", TableWriter::Kind::Int},
@@ -18,13 +21,18 @@ IterationLogs::IterationLogs(const std::string &directory, const std::string &pa
     columns.push_back({"DeletedQNColumns", TableWriter::Kind::Int});
     columns.push_back({"DroppedQNColumns", TableWriter::Kind::Int});
   }
-  _iterations = std::make_unique<TableWriter>(prefix + "-iterations.log", columns);
+  _iterations = std::make_unique<TableWriter>(prefix + "-iterations.log", columns, keepBefore);
   if (!measures.empty()) {
     std::vector<TableWriter::Column> conv{{"TimeWindow", TableWriter::Kind::Int},
                                           {"Iteration", TableWriter::Kind::Int}};
     for (const auto *m : measures) conv.push_back({m->logHeader(), TableWriter::Kind::Double});
-    _convergence = std::make_unique<TableWriter>(prefix + "-convergence.log", conv);
+    _convergence = std::make_unique<TableWriter>(prefix + "-convergence.log", conv, keepBefore);
   }
+}
+
+int IterationLogs::totalIterationsBefore() const {
+  const std::vector<double> &last = _iterations->lastKeptRow();
+  return last.size() > 1 ? static_cast<int>(last[1]) : 0;
 }
 
 void IterationLogs::writeIteration(int window, int iteration) {

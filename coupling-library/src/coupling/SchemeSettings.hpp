@@ -19,6 +19,9 @@ struct SchemeSettings {
   int minIterations = 1;
   int maxIterations = 100;
   std::string logDirectory = ".";          ///< where couplet-<participant>-*.log are written
+  /// A run restarted at this time (the end of an earlier window): the coupling starts
+  /// there, in the window that follows, and the logs continue the earlier run's.
+  std::optional<double> startTime;
 };
 
 } // namespace couplet::coupling

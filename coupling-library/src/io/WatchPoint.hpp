@@ -4,6 +4,7 @@
 #include "util/TableWriter.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,8 @@ public:
   WatchPoint(std::string name, std::vector<double> coordinate, std::string directory, std::string participant);
 
   /// Chooses the vertex and opens the log. @pre the mesh has vertices
-  void initialize(const MeshFields &meshFields);
+  /// @param restartTime  a run restarted at this time keeps the earlier run's rows before it
+  void initialize(const MeshFields &meshFields, std::optional<double> restartTime = std::nullopt);
   void write(double time);
 
 private:
@@ -29,6 +31,7 @@ private:
   MeshFields _meshFields;
   int _vertex = -1;
   std::unique_ptr<util::TableWriter> _table;
+  std::optional<double> _skipTime;  ///< a restart time whose row the earlier run wrote
 };
 
 } // namespace couplet::io

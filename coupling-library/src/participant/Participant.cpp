@@ -34,6 +34,7 @@ int Participant::getDataDimensions(std::string_view mesh, std::string_view data)
   return _impl->dataDimensions(mesh, data);
 }
 bool Participant::isCouplingOngoing() const { return _impl->isCouplingOngoing(); }
+void Participant::setStartTime(double time) { _impl->setStartTime(time); }
 TimeBreakdown Participant::timeBreakdown() const { return _impl->timeBreakdown(); }
 bool Participant::isTimeWindowComplete() const { return _impl->isTimeWindowComplete(); }
 double Participant::getMaxTimeStepSize() const { return _impl->maxTimeStepSize(); }

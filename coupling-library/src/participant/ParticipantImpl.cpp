@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace couplet {
 
@@ -173,6 +174,13 @@ void ParticipantImpl::setCells(std::string_view meshName, const int *ids, std::s
   }
 }
 
+void ParticipantImpl::setStartTime(double time) {
+  requireState(State::Constructed, "setStartTime()");
+  COUPLET_CHECK(std::isfinite(time) && time >= 0.0,
+                "setStartTime(" << time << "): the restart time must be a finite time >= 0");
+  _startTime = time;
+}
+
 bool ParticipantImpl::requiresInitialData() {
   requireState(State::Constructed, "requiresInitialData()");
   for (const auto &e : _schemeConfig->exchanges)
@@ -192,8 +200,9 @@ void ParticipantImpl::initialize() {
   createSlots();
   computeMappings();
   buildScheme();
-  // Initial data the solver wrote before initialize() become the samples at t = 0.
-  storeWrittenSamples(0.0);
+  // Initial data the solver wrote before initialize() become the samples at t = 0 (at
+  // the restart time of a restarted run).
+  storeWrittenSamples(_startTime.value_or(0.0));
   _scheme->initialize();
   setUpOutput();
   _state = State::Initialized;
@@ -301,6 +310,7 @@ void ParticipantImpl::buildScheme() {
   s.maxWindows = sc.maxTimeWindows;
   s.minIterations = sc.minIterations;
   s.maxIterations = sc.maxIterations;
+  s.startTime = _startTime;
   _scheme = std::make_unique<coupling::CouplingScheme>(s, *_channel);
   auto findData = [&](const std::string &data, const std::string &mesh) -> coupling::CouplingData * {
     for (auto &cd : _couplingData)
@@ -558,7 +568,7 @@ void ParticipantImpl::setUpOutput() {
       if (d->mesh == name) fields.fields.push_back({d->data, d->components, &d->current()});
     meshes.push_back(std::move(fields));
   }
-  _output = std::make_unique<participant::ParticipantOutput>(*_me, std::move(meshes));
+  _output = std::make_unique<participant::ParticipantOutput>(*_me, std::move(meshes), _startTime);
 }
 
 } // namespace couplet

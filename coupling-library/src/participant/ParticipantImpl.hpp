@@ -17,6 +17,7 @@
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,7 @@ public:
   void readData(std::string_view mesh, std::string_view data, span<const VertexID> ids, double relativeReadTime,
                 span<double> values) const;
 
+  void setStartTime(double time);
   TimeBreakdown timeBreakdown() const;
 
   /// Runs `action`; on couplet::Error tells the peer (if connected) before rethrowing.
@@ -85,6 +87,7 @@ private:
   const config::ParticipantConfig *_me = nullptr;
   const config::CouplingSchemeConfig *_schemeConfig = nullptr;
   State _state = State::Constructed;
+  std::optional<double> _startTime;  ///< a restarted run (setStartTime)
 
   std::map<std::string, std::unique_ptr<mesh::Mesh>, std::less<>> _meshes;
   std::map<std::pair<std::string, std::string>, std::unique_ptr<participant::DataSlot>> _slots;

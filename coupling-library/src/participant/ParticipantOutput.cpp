@@ -5,7 +5,8 @@
 
 namespace couplet::participant {
 
-ParticipantOutput::ParticipantOutput(const config::ParticipantConfig &participant, std::vector<io::MeshFields> meshes)
+ParticipantOutput::ParticipantOutput(const config::ParticipantConfig &participant, std::vector<io::MeshFields> meshes,
+                                     std::optional<double> restartTime)
     : _meshes(std::move(meshes)) {
   for (const auto &e : participant.exports)
     _exporters.push_back(
@@ -16,7 +17,7 @@ ParticipantOutput::ParticipantOutput(const config::ParticipantConfig &participan
       if (m.mesh->name() == w.mesh) fields = &m;
     COUPLET_ASSERT(fields);  // the configuration checks that the mesh belongs to the participant
     auto watchPoint = std::make_unique<io::WatchPoint>(w.name, w.coordinate, ".", participant.name);
-    watchPoint->initialize(*fields);
+    watchPoint->initialize(*fields, restartTime);
     _watchPoints.push_back(std::move(watchPoint));
   }
 }

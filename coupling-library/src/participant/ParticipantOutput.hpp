@@ -7,6 +7,7 @@
 #include "io/WatchPoint.hpp"
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,10 +18,12 @@ namespace couplet::participant {
 /// iteration where every-iteration="true".
 class ParticipantOutput {
 public:
-  /// @param meshes every mesh of the participant with its data fields; must outlive this
-  ParticipantOutput(const config::ParticipantConfig &participant, std::vector<io::MeshFields> meshes);
+  /// @param meshes       every mesh of the participant with its data fields; must outlive this
+  /// @param restartTime  a restarted run: the watch-point logs keep the rows before it
+  ParticipantOutput(const config::ParticipantConfig &participant, std::vector<io::MeshFields> meshes,
+                    std::optional<double> restartTime = std::nullopt);
 
-  /// Writes the initial state (t = 0).
+  /// Writes the initial state (t = 0, or the restart time).
   void writeInitial(double time);
 
   /// Called after each advance(): writes what the scheme's new state asks for.

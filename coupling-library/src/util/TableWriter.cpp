@@ -5,15 +5,45 @@
 
 #include <cmath>
 #include <cstdio>
+#include <sstream>
 
 namespace couplet::util {
 
-TableWriter::TableWriter(const std::string &path, std::vector<Column> columns)
-    : _path(path), _columns(std::move(columns)), _out(path, std::ios::trunc) {
+namespace {
+
+/// The rows of an earlier run's table at `path` to keep: those whose first value lies
+/// below `keepBefore`, if the file has the header `header`.
+std::vector<std::string> rowsToKeep(const std::string &path, const std::string &header, double keepBefore,
+                                    std::vector<double> &lastKept) {
+  std::vector<std::string> kept;
+  std::ifstream in(path);
+  std::string line;
+  if (!in || !std::getline(in, line) || line != header) return kept;
+  while (std::getline(in, line)) {
+    std::istringstream fields(line);
+    std::vector<double> values;
+    double v;
+    while (fields >> v) values.push_back(v);
+    if (values.empty() || !(values.front() < keepBefore)) break;  // rows are in time order
+    kept.push_back(line);
+    lastKept = std::move(values);
+  }
+  return kept;
+}
+
+} // namespace
+
+TableWriter::TableWriter(const std::string &path, std::vector<Column> columns, std::optional<double> keepBefore)
+    : _path(path), _columns(std::move(columns)) {
+  std::string header;
+  for (const auto &c : _columns) header += "  " + c.name;
+  std::vector<std::string> kept;
+  if (keepBefore) kept = rowsToKeep(path, header, *keepBefore, _lastKept);
+  _out.open(path, std::ios::trunc);
   COUPLET_CHECK(_out.good(), "cannot write the log file '" << path
                              << "'; check that the working directory is writable");
-  for (const auto &c : _columns) _out << "  " << c.name;
-  _out << "\n";
+  _out << header << "\n";
+  for (const auto &row : kept) _out << row << "\n";
   _out.flush();
 }
 

@@ -14,7 +14,7 @@ namespace {
 using ::testing::HasSubstr;
 using test::adapterErrorOf;
 
-const std::string usage = "INPUT --adapter ADAPTER.yml [--config COUPLING.xml]";
+const std::string usage = "INPUT --adapter ADAPTER.yml [--config COUPLING.xml] [--restart [FILE]]";
 
 std::string errorOf(const std::vector<std::string> &args)
 {
@@ -66,8 +66,26 @@ TEST(AdapterCommandLine, UnexpectedArguments)
 {
   EXPECT_EQ(errorOf({"case.yml", "--adapter", "a.yml", "extra"}),
             "unexpected argument 'extra' with --adapter: " + usage);
-  // The standalone options do not mix with the coupled run.
-  EXPECT_THAT(errorOf({"case.yml", "--restart", "--adapter", "a.yml"}), HasSubstr("unexpected argument '--restart'"));
+  EXPECT_EQ(errorOf({"case.yml", "--adapter", "a.yml", "--restart", "--restart"}), "--restart is given twice: " + usage);
+  EXPECT_EQ(errorOf({"case.yml", "--adapter", "a.yml", "--restart", "r1", "r2"}),
+            "unexpected argument 'r2' with --adapter: " + usage);
+}
+
+TEST(AdapterCommandLine, RestartWithOrWithoutAFile)
+{
+  const auto none = CommandLine::parse({"fluid.yml", "--adapter", "a.yml"});
+  ASSERT_TRUE(none.has_value());
+  EXPECT_FALSE(none->restart.has_value());
+  // Without a file: the solver's own restart file, wherever --restart stands.
+  const auto own = CommandLine::parse({"fluid.yml", "--restart", "--adapter", "a.yml"});
+  ASSERT_TRUE(own.has_value());
+  ASSERT_TRUE(own->restart.has_value());
+  EXPECT_EQ(*own->restart, "");
+  EXPECT_EQ(own->adapterFile, "a.yml");
+  const auto file = CommandLine::parse({"flap.inp", "--adapter", "a.yml", "--restart", "runs/flap.restart", "--config", "c.xml"});
+  ASSERT_TRUE(file.has_value());
+  EXPECT_EQ(*file->restart, "runs/flap.restart");
+  EXPECT_EQ(*file->couplingConfig, "c.xml");
 }
 
 TEST(AdapterCommandLine, InputMissing)

@@ -16,16 +16,22 @@ std::optional<CommandLine> CommandLine::parse(const std::vector<std::string> &ar
     return std::nullopt;
   }
   CommandLine c;
+  const std::string usage = "INPUT --adapter ADAPTER.yml [--config COUPLING.xml] [--restart [FILE]]";
   if (args.empty() || args[0].rfind("--", 0) == 0)
-    throw AdapterError("the solver's input comes first: INPUT --adapter ADAPTER.yml [--config COUPLING.xml]");
+    throw AdapterError("the solver's input comes first: " + usage);
   c.input = args[0];
   for (std::size_t i = 1; i < args.size(); ++i) {
     const std::string &a = args[i];
-    if ((a != "--adapter" && a != "--config") || i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0)
-      throw AdapterError(a == "--adapter" || a == "--config"
-                             ? a + " needs a file: INPUT --adapter ADAPTER.yml [--config COUPLING.xml]"
-                             : "unexpected argument '" + a + "' with --adapter: INPUT --adapter ADAPTER.yml "
-                                                               "[--config COUPLING.xml]");
+    const bool fileFollows = i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0;
+    if (a == "--restart") {
+      if (c.restart)
+        throw AdapterError("--restart is given twice: " + usage);
+      c.restart = fileFollows ? args[++i] : std::string(); // empty: the solver's own restart file
+      continue;
+    }
+    if ((a != "--adapter" && a != "--config") || !fileFollows)
+      throw AdapterError(a == "--adapter" || a == "--config" ? a + " needs a file: " + usage
+                                                             : "unexpected argument '" + a + "' with --adapter: " + usage);
     (a == "--adapter" ? c.adapterFile : c.couplingConfig.emplace()) = args[++i];
   }
   return c;

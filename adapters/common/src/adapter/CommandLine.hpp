@@ -6,17 +6,20 @@
 
 namespace couplet::adapter {
 
-/// `SOLVER INPUT --adapter ADAPTER.yml [--config COUPLING.xml]`: the coupled form of a
-/// solver's command line.
+/// `SOLVER INPUT --adapter ADAPTER.yml [--config COUPLING.xml] [--restart [FILE]]`: the
+/// coupled form of a solver's command line. --restart continues a coupled run from the
+/// solver's restart file (FILE, or the solver's default one).
 struct CommandLine {
   std::string input;
   std::string adapterFile;
   std::optional<std::string> couplingConfig;
+  /// --restart: the restart file, empty for the solver's default one.
+  std::optional<std::string> restart;
 
   /// The coupled command line in @p args (without the program name), or nothing when
   /// @p args has no --adapter (the solver runs standalone).
-  /// @throws AdapterError for --adapter or --config without a file, or anything else
-  ///         after them.
+  /// @throws AdapterError for --adapter or --config without a file, --restart twice, or
+  ///         anything else after them.
   static std::optional<CommandLine> parse(const std::vector<std::string> &args);
 };
 

@@ -13,8 +13,11 @@ public:
   virtual ~CoupledSolver() = default;
   /// The solver's own time step; the loop takes min(this, what the coupling allows).
   virtual double timeStep() const = 0;
-  /// The solver's current time (for messages).
+  /// The solver's current time (for messages, and the start of a restarted run).
   virtual double time() const = 0;
+  /// True when the solver continues an earlier run from its restart state: the coupling
+  /// then starts at time() (Participant::setStartTime).
+  virtual bool restarted() const = 0;
   /// Registers the interface meshes (before initialize()).
   virtual void defineMeshes(Participant &participant) = 0;
   /// Writes the write-data of the current state (after a step, or as initial data).

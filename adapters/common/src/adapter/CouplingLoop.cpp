@@ -41,6 +41,10 @@ int CouplingLoop::run(const AdapterConfig &config, CoupledSolver &solver, std::o
   log << "adapter: participant " << config.participant << ", coupling configuration " << config.couplingConfig
       << "\n";
   Participant participant(config.participant, config.couplingConfig, 0, 1);
+  if (solver.restarted()) {
+    participant.setStartTime(solver.time());
+    log << "adapter: the coupling continues at t = " << solver.time() << " (restart)\n";
+  }
   {
     Stopwatch w(data);
     solver.defineMeshes(participant);

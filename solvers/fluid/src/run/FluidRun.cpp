@@ -84,6 +84,7 @@ FluidRun::FluidRun(const std::string &caseFile, std::ostream &log, std::optional
     _log << "  restart from " << file.string() << " at t = " << format("%.9g", *restartTime) << " (step "
          << _solver->timeIndex() << ")\n";
     _lastRestartTime = *restartTime;
+    _restarted = true;
   }
   _series = std::make_unique<output::FluidResultSeries>(_solver->mesh(), dir, name, output::FluidVtuOptions{},
                                                         restartTime);
@@ -148,12 +149,17 @@ void FluidRun::step(double dt, bool output)
     return;
   }
   writeOutput();
-  if (_solver->time() >= _nextRestart - 1e-9 * _config.time.step) {
-    writeRestart();
-    while (_nextRestart <= _solver->time() + 1e-9 * _config.time.step)
-      _nextRestart += _config.output.restartInterval;
-  }
+  writeRestartIfDue();
   progress();
+}
+
+void FluidRun::writeRestartIfDue()
+{
+  if (_solver->time() < _nextRestart - 1e-9 * _config.time.step)
+    return;
+  writeRestart();
+  while (_nextRestart <= _solver->time() + 1e-9 * _config.time.step)
+    _nextRestart += _config.output.restartInterval;
 }
 
 void FluidRun::writeRestart()

@@ -46,7 +46,7 @@ public:
   int run();
   /// One time step of size dt (solver hooks, then writeOutput and the progress line).
   /// @p output false: only the hooks and the progress line (a coupling adapter writes
-  /// the output once a window is accepted, and no restart files).
+  /// the output and the restart files once a window is accepted).
   void step(double dt, bool output = true);
   /// Forces of every group at the current time (once per time); the VTU frame when its
   /// interval is due, or when @p final (the end of the run) and not yet written.
@@ -55,6 +55,12 @@ public:
   void printSummary();
   /// Writes the solver's state to restartPath() (replacing the last one).
   void writeRestart();
+  /// writeRestart() when `output.restart-interval` says one is due at the current time.
+  void writeRestartIfDue();
+  /// The time of the last restart file written (or read), or -1e300 before any.
+  double lastRestartTime() const { return _lastRestartTime; }
+  /// True when the run continues from a restart file.
+  bool restarted() const { return _restarted; }
   /// `<output directory>/<case>.restart`
   const std::filesystem::path &restartPath() const { return _restartPath; }
 
@@ -70,6 +76,7 @@ private:
   std::filesystem::path _restartPath;
   double _nextVtu = 0.0, _nextRestart = 0.0;
   double _lastRestartTime = -1e300;
+  bool _restarted = false;
   double _lastForceTime = -1e300, _lastVtuTime = -1e300;
   int _steps = 0;
   double _wallSeconds = 0.0, _motionSeconds = 0.0;
