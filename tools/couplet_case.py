@@ -260,6 +260,11 @@ class Case:
         parser.add_argument("--keep", action="store_true",
                             help="keep couplet-config.quick.xml after a --quick run")
         parser.add_argument("--timeout", type=float, metavar="SECONDS", help="stop all and fail after this")
+        parser.add_argument("--max-time", type=float, metavar="T",
+                            help="end the coupling at T instead of the config's <max-time> (a part of a long run)")
+        parser.add_argument("--restart", action="store_true",
+                            help="continue the last run from the participants' restart files (each gets --restart); "
+                                 "logs and histories continue")
         parser.add_argument("build_dir", nargs="?", help=argparse.SUPPRESS)  # the old `run BUILD_DIR`
         args = parser.parse_args(argv)
         self.summary = [f"case {self.name} ({'quick' if args.quick else 'full'} run), "
@@ -315,31 +320,36 @@ class Case:
         if not os.path.isfile(self.config):
             raise CaseError(f"coupling config {self.config} not found")
         config = self.config
-        if args.quick:
-            if self.quick_max_time is None:
-                raise CaseError("this case has no --quick version (Case(..., quick_max_time=...))")
-            config = os.path.splitext(self.config)[0] + ".quick.xml"
+        if args.quick and self.quick_max_time is None:
+            raise CaseError("this case has no --quick version (Case(..., quick_max_time=...))")
+        if args.max_time is not None and args.max_time <= 0:
+            raise CaseError(f"--max-time {args.max_time:g}: give a time > 0")
+        max_time = args.max_time if args.max_time is not None else self.quick_max_time if args.quick else None
+        if max_time is not None:
+            config = os.path.splitext(self.config)[0] + (".quick.xml" if args.quick else ".part.xml")
             try:
-                write_quick_config(self.config, config, self.quick_max_time)
+                write_quick_config(self.config, config, max_time)
             except ValueError as e:
                 raise CaseError(str(e)) from None
         try:
             info = read_coupling_config(config)
         except ValueError as e:
             raise CaseError(str(e)) from None
-        self._clean(info)
+        self._clean(info, args.restart)
         for p in self.participants:
             a = p.quick_args if args.quick and p.quick_args is not None else p.args
             uses_config = any(x is CONFIG for x in a)
             a = [os.path.relpath(config, p.cwd) if x is CONFIG else str(x) for x in a]
-            if args.quick and not uses_config:
+            if config != self.config and not uses_config:
                 a += ["--config", config]
+            if args.restart:
+                a += ["--restart"]
             p.command = [p.resolved] + a
         windows = f"{info['windows']} windows" if info["windows"] else "windows"
         print(f"case {self.name}: {info['scheme']} coupling of {', '.join(p.name for p in self.participants)}, "
               f"{windows}" + (f" of {info['window_size']:g} s" if info["window_size"] else "")
               + (f" up to t = {info['max_time']:g} s" if info["max_time"] else "")
-              + (" (--quick)" if args.quick else ""))
+              + (" (--quick)" if args.quick else "") + (", restarted" if args.restart else ""))
         self.summary[0] += f", {info['scheme']}, {windows}"
         for p in self.participants:
             print(f"  {p.name}: {' '.join(p.command)}  > {os.path.relpath(p.log, self.dir)}")
@@ -347,10 +357,40 @@ class Case:
         code, progress = self._run(args, info)
         wall = time.monotonic() - start
         if code == 0:
+            wall = self._record_part(args, info, wall)
+        full_end = read_coupling_config(self.config)["max_time"] if args.max_time is not None else None
+        if code == 0 and not args.quick and full_end is not None and args.max_time < full_end - 1e-9 * full_end:
+            # A part of a long run: its results are judged once the run has reached its end.
+            lines = ["", self._timings(Run(self, False, config, info, wall), progress)]
+            for p in self.participants:
+                block = _time_breakdown(p.log)
+                if block:
+                    lines += [f"{p.name} ({os.path.relpath(p.log, self.dir)}):"] + block
+            print("\n".join(lines))
+            self.summary += lines
+            code = self._finish(0, f"run: part done, t = {args.max_time:g} s of {full_end:g} s; continue with "
+                                   f"--restart [--max-time T] (the comparison comes at t = {full_end:g} s)")
+        elif code == 0:
             code = self._report(Run(self, args.quick, config, info, wall), progress)
-        if args.quick and not args.keep and code == 0:
+        if config != self.config and not args.keep and code == 0:
             os.remove(config)
         return code
+
+    def _record_part(self, args, info, wall):
+        """Appends this run's wall time to run-parts.txt (started afresh by a run that is not a
+        restart); returns the wall time of all parts since the first, what the run cost."""
+        path = os.path.join(self.dir, "run-parts.txt")
+        parts = []
+        if args.restart and os.path.isfile(path):
+            with open(path) as f:
+                parts = [float(line.split()[-2]) for line in f if line.startswith("part ")]
+        with open(path, "a" if args.restart else "w") as f:
+            end = args.max_time if args.max_time is not None else info["max_time"]
+            to = f"to t = {end:g} s, " if end is not None else ""
+            f.write(f"part {len(parts) + 1}: {datetime.datetime.now():%Y-%m-%d %H:%M}, {to}wall {wall:.1f} s\n")
+        if parts:
+            print(f"run: wall time of the {len(parts) + 1} parts (run-parts.txt): {_hms(sum(parts) + wall)}")
+        return sum(parts) + wall
 
     def _standalone(self, args):
         """A single-solver case: its one participant, no coupling config."""
@@ -359,7 +399,11 @@ class Case:
         p = self.participants[0]
         if args.quick and p.quick_args is None:
             raise CaseError("this case has no --quick version (participant(..., quick_args=...))")
+        if args.max_time is not None:
+            raise CaseError("--max-time sets the coupling's end; a single-solver case ends at its input's end time")
         p.command = [p.resolved] + [str(x) for x in (p.quick_args if args.quick else p.args)]
+        if args.restart:
+            p.command += ["--restart"]
         info = {"scheme": "standalone", "implicit": False, "first": None, "second": p.name, "max_time": None,
                 "window_size": None, "windows": None, "max_windows": None, "exchange_directories": []}
         print(f"case {self.name}: {p.name} standalone" + (" (--quick)" if args.quick else ""))
@@ -371,10 +415,11 @@ class Case:
             return code
         return self._report(Run(self, args.quick, None, info, time.monotonic() - start), progress)
 
-    def _clean(self, info):
-        """Removes the previous run's coupling logs and rendezvous directories."""
+    def _clean(self, info, restart=False):
+        """Removes the previous run's coupling logs (kept for a restart: the library continues
+        them) and rendezvous directories."""
         for p in self.participants:
-            for f in glob.glob(os.path.join(p.cwd, "couplet-*.log")):
+            for f in [] if restart else glob.glob(os.path.join(p.cwd, "couplet-*.log")):
                 os.remove(f)
             for d in info["exchange_directories"]:
                 for sub in ("couplet-run", "precice-run"):
@@ -383,8 +428,12 @@ class Case:
                         shutil.rmtree(path)
 
     # ----------------------------------------------------------------- processes
-    def _start(self, p, verbose, lock):
-        out = open(p.log, "wb")
+    def _start(self, p, verbose, lock, restart=False):
+        out = open(p.log, "ab" if restart else "wb")
+        if restart:
+            out.write(f"\n==== restarted {datetime.datetime.now():%Y-%m-%d %H:%M:%S}: {' '.join(p.command)}\n"
+                      .encode("utf-8"))
+            out.flush()
         env = dict(os.environ, **(p.env or {}))
         try:
             p.process = subprocess.Popen(p.command, cwd=p.cwd, env=env, stdin=subprocess.DEVNULL,
@@ -445,7 +494,7 @@ class Case:
         failure = None
         try:
             for p in self.participants:
-                self._start(p, args.verbose, lock)
+                self._start(p, args.verbose, lock, args.restart)
             last_poll = 0.0
             while True:
                 codes = [p.process.returncode if p.ended else None for p in self.participants]

@@ -5,7 +5,6 @@
 #include "fv/BoundaryCoeffs.hpp"
 #include "fv/FvMatrix.hpp"
 #include "fv/Interpolation.hpp"
-#include "mesh/PolyMeshGeometry.hpp"
 #include "mesh/SweptVolume.hpp"
 #include "util/FluidError.hpp"
 
@@ -109,6 +108,9 @@ void PimpleSolver::preSolve(double dt)
   _swept0 = _swept;
   std::fill(_swept.begin(), _swept.end(), 0.0);
   _points0 = _mesh.points();
+  // The boundary face centres at the step start, for the wall velocities of a mesh that
+  // moves in this step (by the mesh motion or by movePoints()).
+  _boundaryCentres0.assign(_mesh.faceCentres().begin() + _mesh.internalFaceCount(), _mesh.faceCentres().end());
   _movedThisStep = false;
   if (_timeIndex == 0 || dt != _dt0) {
     _baseTime = _time;
@@ -159,13 +161,11 @@ void PimpleSolver::wallVelocities(std::vector<Eigen::Vector3d> &faceVelocity) co
   faceVelocity.clear();
   if (!_moving)
     return;
-  std::vector<Eigen::Vector3d> oldCentres, oldAreas;
-  mesh::PolyMeshGeometry::faces(_points0, _mesh.faceOffsets(), _mesh.facePoints(), oldCentres, oldAreas);
   const int nInternal = _mesh.internalFaceCount();
   faceVelocity.resize(static_cast<std::size_t>(_mesh.faceCount() - nInternal));
   for (int f = nInternal; f < _mesh.faceCount(); ++f) {
     const std::size_t fi = static_cast<std::size_t>(f);
-    const Eigen::Vector3d up = (_mesh.faceCentres()[fi] - oldCentres[fi]) / _dt;
+    const Eigen::Vector3d up = (_mesh.faceCentres()[fi] - _boundaryCentres0[fi - static_cast<std::size_t>(nInternal)]) / _dt;
     const Eigen::Vector3d &n = _geometry.unitNormals()[fi];
     const double un = _meshPhi[fi] / _geometry.magSf()[fi];
     faceVelocity[fi - static_cast<std::size_t>(nInternal)] = up + n * (un - n.dot(up));

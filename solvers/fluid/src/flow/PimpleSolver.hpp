@@ -127,6 +127,7 @@ private:
   std::vector<Eigen::Vector3d> _uf;
   std::vector<Eigen::Vector3d> _u0, _u00, _uf0, _uf00;
   std::vector<Eigen::Vector3d> _points0;
+  std::vector<Eigen::Vector3d> _boundaryCentres0; ///< boundary face centres at _points0 (moving meshes)
   std::vector<double> _v0, _v00, _swept, _swept0, _meshPhi;
   double _time = 0.0, _dt = 0.0, _dt0 = 0.0;
   // Time as base + steps * dt while the step stays the same (no drift from summing dt).

@@ -17,23 +17,24 @@ void PolyMeshGeometry::faces(const std::vector<Eigen::Vector3d> &points,
   for (std::size_t f = 0; f < n; ++f) {
     const int begin = faceOffsets[f];
     const int count = faceOffsets[f + 1] - begin;
-    auto point = [&](int i) -> const Eigen::Vector3d & { return points[facePoints[begin + i % count]]; };
+    const int *ids = facePoints.data() + begin;
     if (count == 3) {
       // A triangle exactly: no fan (it would give the same area, and a centroid only to round-off).
-      centres[f] = (point(0) + point(1) + point(2)) / 3.0;
-      areas[f] = 0.5 * (point(1) - point(0)).cross(point(2) - point(0));
+      const Eigen::Vector3d &a = points[ids[0]], &b = points[ids[1]], &c = points[ids[2]];
+      centres[f] = (a + b + c) / 3.0;
+      areas[f] = 0.5 * (b - a).cross(c - a);
       continue;
     }
     Eigen::Vector3d estimate = Eigen::Vector3d::Zero();
     for (int i = 0; i < count; ++i)
-      estimate += point(i);
+      estimate += points[ids[i]];
     estimate /= count;
     Eigen::Vector3d sumN = Eigen::Vector3d::Zero();
     Eigen::Vector3d sumAc = Eigen::Vector3d::Zero();
     double sumA = 0.0;
     for (int i = 0; i < count; ++i) {
-      const Eigen::Vector3d &a = point(i);
-      const Eigen::Vector3d &b = point(i + 1);
+      const Eigen::Vector3d &a = points[ids[i]];
+      const Eigen::Vector3d &b = points[ids[i + 1 < count ? i + 1 : 0]];
       const Eigen::Vector3d c = a + b + estimate; // 3 x the triangle's centroid
       const Eigen::Vector3d normal = (b - a).cross(estimate - a);
       const double area = normal.norm();
