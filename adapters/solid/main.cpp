@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // couplet-solid: the structure solver, standalone or coupled.
 //
-//   couplet-solid JOB[.inp]                                        standalone (solvers/solid)
+//   couplet-solid JOB[.inp] [--restart [FILE]]                     standalone (solvers/solid)
 //   couplet-solid JOB.inp --adapter ADAPTER.yml [--config FILE]    coupled (SolidAdapter)
 #include "SolidAdapter.hpp"
 #include "adapter/AdapterConfig.hpp"
@@ -25,13 +25,8 @@ int main(int argc, char **argv)
   const int parsed = solid::job::runGuarded([&] { coupled = adapter::CommandLine::parse(args); });
   if (parsed != 0)
     return parsed;
-  if (!coupled) {
-    if (args.size() != 1 || args[0].rfind("--", 0) == 0) {
-      std::cerr << solid::job::usage();
-      return 1;
-    }
-    return solid::job::standalone(args[0]);
-  }
+  if (!coupled)
+    return solid::job::standalone(args);
   return solid::job::runGuarded([&] {
     const adapter::AdapterConfig config = adapter::readAdapterConfig(coupled->adapterFile, coupled->couplingConfig);
     solid::job::SolidJob job(coupled->input, std::cout);

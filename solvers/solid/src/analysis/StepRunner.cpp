@@ -9,12 +9,13 @@
 
 namespace couplet::solid::analysis {
 
-void StepRunner::run(StructureSolver &solver, std::ostream *progress, const Observer &observer)
+void StepRunner::run(StructureSolver &solver, std::ostream *progress, const Observer &observer,
+                     IncrementControl *control)
 {
   const model::Step &step = solver.step();
   const model::Incrementation &inc = step.incrementation;
-  double dt = std::min(inc.initial, inc.period);
-  int quick = 0;
+  double dt = control != nullptr && control->next > 0.0 ? control->next : std::min(inc.initial, inc.period);
+  int quick = control != nullptr && control->next > 0.0 ? control->quick : 0;
   while (!solver.finished()) {
     if (solver.state().increment >= step.maxIncrements) {
       std::ostringstream s;
@@ -49,7 +50,6 @@ void StepRunner::run(StructureSolver &solver, std::ostream *progress, const Obse
       continue;
     }
     solver.postSolve();
-    observer(solver, solver.finished());
     if (!inc.direct) {
       quick = solver.lastIterations() <= 4 ? quick + 1 : 0;
       if (quick >= 2) {
@@ -57,6 +57,10 @@ void StepRunner::run(StructureSolver &solver, std::ostream *progress, const Obse
         quick = 0;
       }
     }
+    if (control != nullptr) {
+      *control = IncrementControl{dt, quick};
+    }
+    observer(solver, solver.finished());
   }
 }
 

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #pragma once
+#include "analysis/IncrementControl.hpp"
 #include "analysis/StructureSolver.hpp"
 
 #include <functional>
@@ -21,10 +22,14 @@ public:
   using Observer = std::function<void(const StructureSolver &solver, bool last)>;
 
   /// Runs @p solver to the end of its step.
+  /// @param control when given, the incrementation starts from it (a restarted step; its
+  ///        `next` 0: from the step's initial increment) and is kept up to date: it holds
+  ///        the size and count of the next increment when @p observer is called.
   /// @throws SolidError naming the *STEP line when an increment fails under DIRECT, the
   ///         increment size falls below the minimum, or INC= increments do not reach the
   ///         end of the step.
-  static void run(StructureSolver &solver, std::ostream *progress, const Observer &observer);
+  static void run(StructureSolver &solver, std::ostream *progress, const Observer &observer,
+                  IncrementControl *control = nullptr);
 };
 
 } // namespace couplet::solid::analysis

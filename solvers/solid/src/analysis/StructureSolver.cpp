@@ -330,6 +330,26 @@ void StructureSolver::restoreState(const SolverState &state)
   _solved = false;
 }
 
+void StructureSolver::resume(const SolverState &state, const Eigen::VectorXd &stepStart)
+{
+  const Eigen::Index n = _system.dofCount();
+  for (const Eigen::VectorXd *v : {&state.displacement, &state.velocity, &state.acceleration,
+                                   &state.internalForce, &state.externalForce, &stepStart}) {
+    if (v->size() != n) {
+      throw SolidError(_step.where, "a saved state of " + std::to_string(v->size()) +
+                                        " dofs cannot continue step " + std::to_string(_stepIndex + 1) +
+                                        " of a model with " + std::to_string(n) + " dofs");
+    }
+  }
+  _state = state;
+  _startDisplacement = stepStart;
+  // The earlier run factorised in its first increment; the check it stands for is done.
+  _factorisedOnce = _factorisedOnce || state.increment > 0;
+  _factorisedFor = -1.0;
+  _solved = false;
+  _dt = 0.0;
+}
+
 Eigen::VectorXd StructureSolver::reactions() const
 {
   Eigen::VectorXd rf = Eigen::VectorXd::Zero(_system.dofCount());

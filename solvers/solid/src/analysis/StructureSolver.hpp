@@ -69,6 +69,13 @@ public:
   /// Restores a state from saveState() (exactly: displacement, velocity, acceleration,
   /// forces, times).
   void restoreState(const SolverState &state);
+  /// Continues the step from @p state, saved by an earlier run of the same step (a
+  /// restart file): @p stepStart is that run's stepStartDisplacement(). The increments
+  /// that follow give the same numbers, bit for bit, as in the earlier run.
+  /// @throws SolidError when the vectors do not have the model's dof count.
+  void resume(const SolverState &state, const Eigen::VectorXd &stepStart);
+  /// The displacement at the start of the step (the start of the prescribed ramp).
+  const Eigen::VectorXd &stepStartDisplacement() const { return _startDisplacement; }
 
   // --- interface query ----------------------------------------------------------------
   /// @throws SolidError listing the defined surfaces when @p name is not one.

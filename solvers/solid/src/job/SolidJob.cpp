@@ -4,6 +4,7 @@
 #include "analysis/FrequencyAnalysis.hpp"
 #include "analysis/StepRunner.hpp"
 #include "model/ModelBuilder.hpp"
+#include "restart/RestartFile.hpp"
 #include "util/SolidError.hpp"
 
 #include <chrono>
@@ -64,36 +65,99 @@ model::Model readDeck(const std::string &deck, std::ostream &log)
 
 } // namespace
 
-SolidJob::SolidJob(const std::string &deck, std::ostream &log)
+SolidJob::SolidJob(const std::string &deck, std::ostream &log, std::optional<std::string> restart)
     : _log(log), _job(deckPath(deck).substr(0, deckPath(deck).size() - 4)), _model(readDeck(deckPath(deck), log)),
       _output(std::make_unique<output::OutputManager>(
-          _model, _job, output::OutputOptions{output::VtuFormat::AppendedBase64, &log}))
+          _model, _job, output::OutputOptions{output::VtuFormat::AppendedBase64, &log})),
+      _fingerprint(restart::ModelFingerprint::of(_model)), _restartPath(_job + ".restart")
 {
+  if (restart)
+    readRestart(restart->empty() ? _restartPath : std::filesystem::path(*restart));
 }
 
 SolidJob::~SolidJob() = default;
 
+void SolidJob::readRestart(const std::filesystem::path &file)
+{
+  restart::RestartData d = restart::RestartFile::read(file, _fingerprint);
+  const std::string name = file.string();
+  if (d.step >= _model.steps.size())
+    throw SolidError(name + ": the restart file is of step " + std::to_string(d.step + 1) + ", but " + _job +
+                     ".inp has " + std::to_string(_model.steps.size()) +
+                     " step(s): restart with the deck the run was started with");
+  const model::Step &step = _model.steps[d.step];
+  const bool nonlinear = analysis::StructuralSystem::kinematicsOf(_model, d.step) == fe::Kinematics::TotalLagrangian;
+  auto describe = [](bool dynamic, bool nlgeom, double alpha) {
+    return std::string(dynamic ? "*DYNAMIC" : "*STATIC") + (nlgeom ? " NLGEOM" : " small-strain") +
+           (dynamic ? format(" ALPHA=%.9g", alpha) : std::string());
+  };
+  const bool dynamic = step.procedure == model::Procedure::Dynamic;
+  if (step.procedure == model::Procedure::Frequency || dynamic != d.dynamic || nonlinear != d.nonlinear ||
+      (dynamic && step.alpha != d.alpha))
+    throw SolidError(step.where, "step " + std::to_string(d.step + 1) + " is " +
+                                     (step.procedure == model::Procedure::Frequency
+                                          ? std::string("a *FREQUENCY step")
+                                          : "a " + describe(dynamic, nonlinear, step.alpha) + " step") +
+                                     ", but the restart file " + name + " was written in it as a " +
+                                     describe(d.dynamic, d.nonlinear, d.alpha) +
+                                     " step: restart with the deck the run was started with");
+  const double period = step.incrementation.period;
+  if (d.state.stepTime > period * (1.0 + 1e-12))
+    throw SolidError(step.where, "the restart file " + name + " is at time " + format("%.9g", d.state.stepTime) +
+                                     " of step " + std::to_string(d.step + 1) + ", after the end of its period " +
+                                     format("%.9g", period) +
+                                     ": restart with the step's period of the run that wrote it");
+  const bool finished = d.state.stepTime >= period * (1.0 - 1e-12);
+  _firstStep = finished ? d.step + 1 : d.step;
+  if (_firstStep >= _model.steps.size())
+    throw SolidError(name + ": the restart file is at t = " + format("%.9g", d.state.totalTime) +
+                     ", the end of step " + std::to_string(d.step + 1) + ", the last step of " + _job +
+                     ".inp: nothing is left to run; add a *STEP after it to go on from there");
+  _restartTime = d.state.totalTime;
+  _output->resume(d.outputs, d.state.totalTime);
+  _log << "  restart from " << name << " at t = " << format("%.9g", d.state.totalTime) << " (step " << d.step + 1
+       << ", increment " << d.state.increment << ")\n";
+  _state = d.state;
+  _hasState = true;
+  if (!finished)
+    _resume = std::move(d);
+}
+
 void SolidJob::run()
 {
-  for (std::size_t s = 0; s < _model.steps.size(); ++s) {
+  for (std::size_t s = _firstStep; s < _model.steps.size(); ++s) {
     if (_model.steps[s].procedure == model::Procedure::Frequency) {
       runFrequencyStep(s);
       continue;
     }
     std::unique_ptr<analysis::StructureSolver> solver = beginTimeStep(s);
-    analysis::StepRunner::run(*solver, &_log, [&](const analysis::StructureSolver &solved, bool last) {
-      writeIncrement(solved, last);
-    });
+    analysis::StepRunner::run(
+        *solver, &_log, [&](const analysis::StructureSolver &solved, bool last) { writeIncrement(solved, last); },
+        &_increments);
     endTimeStep(*solver);
   }
+  if (_lastRestart)
+    _log << "  restart file: " << _restartPath.string() << " (" << *_lastRestart
+         << "); go on with: couplet-solid " << _job << ".inp --restart\n";
   _log << "couplet-solid: done\n";
 }
 
 std::unique_ptr<analysis::StructureSolver> SolidJob::beginTimeStep(std::size_t s)
 {
+  if (_resume && s != _resume->step)
+    throw SolidError("the job restarts in step " + std::to_string(_resume->step + 1) +
+                     " from its restart file; begin there (SolidJob::firstStep()), not in step " +
+                     std::to_string(s + 1));
   _output->beginStep(s);
   const model::Step &step = _model.steps[s];
   auto solver = std::make_unique<analysis::StructureSolver>(_model, s, _hasState ? &_state : nullptr, &_log);
+  _increments = analysis::IncrementControl{};
+  _stepIterations = 0;
+  if (_resume) {
+    solver->resume(_resume->state, _resume->stepStartDisplacement);
+    _increments = _resume->increments;
+    _stepIterations = _resume->stepIterations;
+  }
   const bool nonlinear = solver->system().kinematics() == fe::Kinematics::TotalLagrangian;
   const std::string hht = solver->dynamic() ? format(" HHT alpha %g", step.alpha) : std::string();
   _log << format("step %zu (%s): %s%s, %s, %d dofs (%d free), period %g, first increment %g%s\n", s + 1,
@@ -101,8 +165,11 @@ std::unique_ptr<analysis::StructureSolver> SolidJob::beginTimeStep(std::size_t s
                  nonlinear ? "NLGEOM (total Lagrangian, St. Venant-Kirchhoff)" : "small strain",
                  solver->system().dofCount(), solver->freeDofCount(), step.incrementation.period,
                  step.incrementation.initial, step.incrementation.direct ? " (DIRECT)" : "");
+  if (_resume)
+    _log << format("  continuing at step time %.9g, increment %d\n", _resume->state.stepTime,
+                   _resume->state.increment);
+  _resume.reset();
   _stepStart = std::chrono::steady_clock::now();
-  _stepIterations = 0;
   return solver;
 }
 
@@ -115,6 +182,27 @@ void SolidJob::writeIncrement(const analysis::StructureSolver &solver, bool last
   _output->write({x.totalTime, x.increment, &x.displacement, solver.dynamic() ? &x.velocity : nullptr,
                   reactions ? &rf : nullptr},
                  lastOfStep);
+  const std::optional<model::RestartRequest> &request = _model.steps[solver.stepIndex()].restart;
+  if (request && (lastOfStep || x.increment % request->frequency == 0))
+    writeRestart(solver);
+}
+
+void SolidJob::writeRestart(const analysis::StructureSolver &solver)
+{
+  restart::RestartData d;
+  d.step = solver.stepIndex();
+  d.state = solver.state();
+  d.stepStartDisplacement = solver.stepStartDisplacement();
+  d.dynamic = solver.dynamic();
+  d.nonlinear = solver.system().kinematics() == fe::Kinematics::TotalLagrangian;
+  d.alpha = solver.step().alpha;
+  d.increments = _increments;
+  d.stepIterations = _stepIterations;
+  d.outputs = _output->fileSizes();
+  restart::RestartFile::write(_restartPath, d, _fingerprint);
+  if (!_lastRestart)
+    _log << "  writing " << _restartPath.string() << "\n";
+  _lastRestart = format("t = %.9g, step %zu, increment %d", d.state.totalTime, d.step + 1, d.state.increment);
 }
 
 void SolidJob::endTimeStep(const analysis::StructureSolver &solver)

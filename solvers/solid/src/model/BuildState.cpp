@@ -70,6 +70,7 @@ void BuildState::apply(const InpBlock &block)
   else if (k == "NODE FILE") output(block, OutputRequest::Kind::NodeFile);
   else if (k == "NODE PRINT") output(block, OutputRequest::Kind::NodePrint);
   else if (k == "EL FILE") output(block, OutputRequest::Kind::ElementFile);
+  else if (k == "RESTART") restart(block);
   else if (k == "END STEP") endStep(block);
   else throw SolidError(block.where, block.title() + " is in the keyword table but has no reader");
 }

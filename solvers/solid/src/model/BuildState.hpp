@@ -61,6 +61,7 @@ private:
   void distributedLoad(const inp::InpBlock &block);
   void concentratedLoad(const inp::InpBlock &block);
   void output(const inp::InpBlock &block, OutputRequest::Kind kind);
+  void restart(const inp::InpBlock &block);
   void endStep(const inp::InpBlock &block);
 
   // BuildState.cpp: shared helpers

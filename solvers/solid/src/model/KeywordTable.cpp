@@ -66,6 +66,12 @@ const std::vector<KeywordSpec> &keywordTable()
        {{"NSET", F::Value, true, {}, "node set to print"}, {"FREQUENCY", F::Value, false, {}, "every Nth increment"}},
        "U, V, RF"},
       {"EL FILE", P::Step, {{"FREQUENCY", F::Value, false, {}, "every Nth increment"}}, "S, E"},
+      {"RESTART",
+       P::Anywhere,
+       {{"WRITE", F::Flag, false, {}, "write the restart file <job>.restart"},
+        {"READ", F::Flag, false, {}, "refused: use couplet-solid JOB --restart"},
+        {"FREQUENCY", F::Value, false, {}, "every Nth increment (default 1)"}},
+       "restart file (inside a *STATIC or *DYNAMIC step)"},
       {"END STEP", P::Step, {}, "ends a step"},
   };
   return table;

@@ -71,6 +71,13 @@ struct OutputRequest {
   SourceLine where;
 };
 
+/// *RESTART, WRITE, FREQUENCY=N inside a *STATIC or *DYNAMIC step: the job writes its
+/// restart file every N accepted increments of the step and at its last increment.
+struct RestartRequest {
+  int frequency = 1; ///< FREQUENCY= (ccx's default 1)
+  SourceLine where;  ///< the *RESTART line
+};
+
 /// *STEP ... *END STEP. Loads and boundary conditions are those written in this step;
 /// carrying them over from earlier steps (ccx: loads accumulate, outputs persist) is up
 /// to the solver.
@@ -86,6 +93,7 @@ struct Step {
   std::vector<GravityLoad> gravityLoads;
   std::vector<PressureLoad> pressureLoads;
   std::vector<OutputRequest> outputs;
+  std::optional<RestartRequest> restart; ///< *RESTART, WRITE (this step only)
   SourceLine where; ///< the *STEP line
 };
 

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // BuildState: *BOUNDARY, *STEP, *STATIC, *DYNAMIC, *FREQUENCY, *DLOAD, *CLOAD,
-// *NODE FILE, *NODE PRINT, *EL FILE, *END STEP.
+// *NODE FILE, *NODE PRINT, *EL FILE, *RESTART, *END STEP.
 #include "inp/InpField.hpp"
 #include "inp/Suggest.hpp"
 #include "model/BuildState.hpp"
@@ -197,11 +197,44 @@ void BuildState::output(const InpBlock &block, OutputRequest::Kind kind)
   _step->outputs.push_back(std::move(out));
 }
 
+void BuildState::restart(const InpBlock &block)
+{
+  requireNoRecords(block);
+  const bool write = block.find("WRITE") != nullptr;
+  if (block.find("READ") != nullptr)
+    throw SolidError(block.where, std::string("*RESTART, READ is not supported in the deck; ") +
+                                      (write ? "drop READ and " : "remove this line and ") +
+                                      "continue a run on the command line: couplet-solid JOB --restart [FILE]");
+  if (!write)
+    throw SolidError(block.where, "*RESTART needs WRITE; write *RESTART, WRITE, FREQUENCY=1 inside a *STATIC or "
+                                  "*DYNAMIC step");
+  if (!_step)
+    throw SolidError(block.where, "*RESTART, WRITE is only allowed inside a step; put it between *STEP and "
+                                  "*END STEP of the *STATIC or *DYNAMIC step whose increments it saves");
+  if (_step->restart)
+    throw SolidError(block.where, "*RESTART: the step at " + _step->where.str() + " already has one at " +
+                                      _step->restart->where.str() + "; keep one *RESTART, WRITE per step");
+  RestartRequest request;
+  request.where = block.where;
+  if (const auto *p = block.find("FREQUENCY")) {
+    request.frequency = inp::parameterInt(block, *p);
+    if (request.frequency < 1)
+      throw SolidError(block.where, "*RESTART: FREQUENCY=" + p->value +
+                                        " must be at least 1 (a restart file every N increments), e.g. "
+                                        "FREQUENCY=10");
+  }
+  _step->restart = request;
+}
+
 void BuildState::endStep(const InpBlock &block)
 {
   requireNoRecords(block);
   if (!_stepHasProcedure)
     throw SolidError(_step->where, "*STEP has no procedure; add *STATIC, *DYNAMIC or *FREQUENCY inside it");
+  if (_step->restart && _step->procedure == Procedure::Frequency)
+    throw SolidError(_step->restart->where, "*RESTART, WRITE is in a *FREQUENCY step (" + _step->where.str() +
+                                                "), which has no increments to continue from; move it into a "
+                                                "*STATIC or *DYNAMIC step");
   _model.steps.push_back(std::move(*_step));
   _step.reset();
 }

@@ -11,7 +11,8 @@
 
 namespace couplet::solid::output {
 
-DatWriter::DatWriter(std::string path) : _path(std::move(path)), _out(_path, std::ios::binary)
+DatWriter::DatWriter(std::string path, bool append)
+    : _path(std::move(path)), _out(_path, append ? std::ios::binary | std::ios::app : std::ios::binary)
 {
   if (!_out) {
     throw SolidError(common::cannotWriteMessage(_path));

@@ -35,8 +35,9 @@ namespace couplet::solid::output {
 /// finished.
 class DatWriter final {
 public:
-  /// Creates (truncates) @p path. @throws SolidError when it cannot be written.
-  explicit DatWriter(std::string path);
+  /// Creates (truncates) @p path; with @p append (a restarted job) adds to the existing
+  /// file instead. @throws SolidError when it cannot be written.
+  explicit DatWriter(std::string path, bool append = false);
 
   const std::string &path() const { return _path; }
 

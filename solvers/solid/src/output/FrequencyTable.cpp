@@ -8,14 +8,16 @@
 
 namespace couplet::solid::output {
 
-FrequencyTable::FrequencyTable(std::string path)
-    : _path(std::move(path)), _out(_path, std::ios::binary)
+FrequencyTable::FrequencyTable(std::string path, bool append)
+    : _path(std::move(path)), _out(_path, append ? std::ios::binary | std::ios::app : std::ios::binary)
 {
   if (!_out) {
     throw SolidError(common::cannotWriteMessage(_path));
   }
   _out.precision(12);
-  _out << "mode,eigenvalue,frequency_hz\n";
+  if (!append) {
+    _out << "mode,eigenvalue,frequency_hz\n";
+  }
 }
 
 double FrequencyTable::hertz(double eigenvalue)

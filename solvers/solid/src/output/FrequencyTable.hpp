@@ -13,8 +13,9 @@ namespace couplet::solid::output {
 /// the real part in ccx's table). 12 significant digits.
 class FrequencyTable final {
 public:
-  /// Creates (truncates) @p path and writes the header. @throws SolidError when it cannot.
-  explicit FrequencyTable(std::string path);
+  /// Creates (truncates) @p path and writes the header; with @p append (a restarted job)
+  /// adds rows to the existing file instead. @throws SolidError when it cannot.
+  explicit FrequencyTable(std::string path, bool append = false);
 
   const std::string &path() const { return _path; }
 

@@ -8,14 +8,16 @@
 
 namespace couplet::solid::output {
 
-NodeCsvWriter::NodeCsvWriter(std::string path, NodalVariable variable)
-    : _path(std::move(path)), _out(_path, std::ios::binary)
+NodeCsvWriter::NodeCsvWriter(std::string path, NodalVariable variable, bool append)
+    : _path(std::move(path)), _out(_path, append ? std::ios::binary | std::ios::app : std::ios::binary)
 {
   if (!_out) {
     throw SolidError(common::cannotWriteMessage(_path));
   }
   _out.precision(12);
-  _out << header(variable) << "\n";
+  if (!append) {
+    _out << header(variable) << "\n";
+  }
 }
 
 std::string NodeCsvWriter::fileName(const std::string &job, const std::string &setName,

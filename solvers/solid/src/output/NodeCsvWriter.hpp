@@ -21,9 +21,10 @@ namespace couplet::solid::output {
 /// Rows are flushed after each output time (a killed run leaves whole rows).
 class NodeCsvWriter final {
 public:
-  /// Creates (truncates) @p path and writes the header of @p variable.
+  /// Creates (truncates) @p path and writes the header of @p variable; with @p append
+  /// (a restarted job) adds rows to the existing file instead.
   /// @throws SolidError when the file cannot be written.
-  NodeCsvWriter(std::string path, NodalVariable variable);
+  NodeCsvWriter(std::string path, NodalVariable variable, bool append = false);
 
   /// "JOB.TIP.csv", "JOB.TIP.rf.csv", "JOB.TIP.v.csv" for @p job "JOB" and set "TIP".
   static std::string fileName(const std::string &job, const std::string &setName,

@@ -6,6 +6,7 @@
 #include "util/SolidError.hpp"
 
 #include <algorithm>
+#include <filesystem>
 #include <ostream>
 #include <stdexcept>
 #include <utility>
@@ -176,10 +177,64 @@ void OutputManager::announce(const std::string &path) const
   }
 }
 
+std::vector<std::pair<std::string, std::uint64_t>> OutputManager::fileSizes() const
+{
+  std::vector<std::string> paths;
+  if (_dat) {
+    paths.push_back(_dat->path());
+  }
+  for (const auto &[path, writer] : _csv) {
+    paths.push_back(path);
+  }
+  if (_frequencies) {
+    paths.push_back(_frequencies->path());
+  }
+  std::vector<std::pair<std::string, std::uint64_t>> sizes;
+  for (const std::string &path : paths) {
+    std::error_code error;
+    const std::uintmax_t bytes = std::filesystem::file_size(path, error);
+    if (error) {
+      throw SolidError("cannot tell the size of '" + path + "' (" + error.message() +
+                       "): check that it was not removed while the job runs");
+    }
+    sizes.emplace_back(baseName(path), static_cast<std::uint64_t>(bytes));
+  }
+  return sizes;
+}
+
+void OutputManager::resume(const std::vector<std::pair<std::string, std::uint64_t>> &sizes, double restartTime)
+{
+  const std::filesystem::path directory = std::filesystem::path(_job).parent_path();
+  for (const auto &[name, bytes] : sizes) {
+    const std::string path = (directory / name).string();
+    std::error_code error;
+    const std::uintmax_t now = std::filesystem::file_size(path, error);
+    if (error) {
+      continue; // a restart in a fresh directory: the file starts anew
+    }
+    if (now < bytes) {
+      throw SolidError(path + " has " + std::to_string(now) + " bytes, fewer than the " + std::to_string(bytes) +
+                       " it had when the restart file was written, so it is not the output of that run; move it "
+                       "away to start it anew, or restart from the restart file of the run that wrote it");
+    }
+    std::filesystem::resize_file(path, bytes, error);
+    if (error) {
+      throw SolidError("cannot cut '" + path + "' back to " + std::to_string(bytes) + " bytes for the restart (" +
+                       error.message() + "): check that the file is writable");
+    }
+    _resumed.insert(name);
+  }
+  try {
+    _series = PvdSeries::resume(_series.path(), restartTime);
+  } catch (const common::IoError &e) {
+    throw SolidError(e.what());
+  }
+}
+
 DatWriter &OutputManager::dat()
 {
   if (!_dat) {
-    _dat = std::make_unique<DatWriter>(_job + ".dat");
+    _dat = std::make_unique<DatWriter>(_job + ".dat", _resumed.count(baseName(_job + ".dat")) != 0);
     announce(_dat->path());
   }
   return *_dat;
@@ -190,7 +245,7 @@ NodeCsvWriter &OutputManager::csv(const model::OutputRequest &request, NodalVari
   const std::string path = NodeCsvWriter::fileName(_job, request.nodeSet, variable);
   auto it = _csv.find(path);
   if (it == _csv.end()) {
-    it = _csv.emplace(path, std::make_unique<NodeCsvWriter>(path, variable)).first;
+    it = _csv.emplace(path, std::make_unique<NodeCsvWriter>(path, variable, _resumed.count(baseName(path)) != 0)).first;
     announce(path);
   }
   return *it->second;
@@ -313,7 +368,8 @@ void OutputManager::writeModes(const std::vector<ModeShape> &modes, double time)
   }
   dat().eigenvalues(table);
   if (!_frequencies) {
-    _frequencies = std::make_unique<FrequencyTable>(_job + ".frequencies.csv");
+    const std::string path = _job + ".frequencies.csv";
+    _frequencies = std::make_unique<FrequencyTable>(path, _resumed.count(baseName(path)) != 0);
     announce(_frequencies->path());
   }
   _frequencies->write(table);

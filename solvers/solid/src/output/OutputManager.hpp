@@ -10,11 +10,14 @@
 #include "output/ResultFrame.hpp"
 #include "output/VtuWriter.hpp"
 
+#include <cstdint>
 #include <iosfwd>
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace couplet::solid::output {
@@ -51,6 +54,11 @@ struct OutputOptions {
 ///   (the CSV time series get no rows from mode shapes), and with *NODE FILE / *EL FILE
 ///   JOB.<step>.mode<k>.vtu with the series JOB.<step>.modes.pvd (timestep = mode number).
 ///
+/// Restart: fileSizes() tells how long each text file (JOB.dat, the CSV files) is after
+/// the frames written so far; a job restarted from that point calls resume() with those
+/// sizes before it writes anything, so that the files go on from there and end up equal
+/// to those of a run that did not stop.
+///
 /// Requests carry over: a step without output requests uses those of the latest earlier
 /// step that has some (as couplet-solid did before this class). Unlike ccx, which applies
 /// the last FREQUENCY= of a step to all its print requests (and likewise to all file
@@ -70,6 +78,18 @@ public:
   /// The requests in force in step @p step (0-based; carried over, see above).
   static const std::vector<model::OutputRequest> &requests(const model::Model &model,
                                                            std::size_t step);
+
+  /// The text files written so far, as (file name next to the deck, bytes): JOB.dat, the
+  /// *NODE PRINT CSV files and JOB.frequencies.csv (each flushed after every frame).
+  std::vector<std::pair<std::string, std::uint64_t>> fileSizes() const;
+
+  /// Continues the output of an earlier run of the job at @p restartTime: each file of
+  /// @p sizes (fileSizes() of that run) that exists is cut back to its size and gets the
+  /// following frames appended (a missing one starts anew), and the series JOB.pvd keeps
+  /// its frames up to @p restartTime (common::PvdSeries::resume). Call it before write().
+  /// @throws SolidError naming a file shorter than its size (not that run's output), or
+  ///         a JOB.pvd that cannot be read or rewritten.
+  void resume(const std::vector<std::pair<std::string, std::uint64_t>> &sizes, double restartTime);
 
   /// Starts step @p step (0-based). @throws SolidError as check() for this step.
   void beginStep(std::size_t step);
@@ -118,6 +138,7 @@ private:
   std::unique_ptr<DatWriter> _dat;
   std::unique_ptr<FrequencyTable> _frequencies;
   std::optional<std::size_t> _step;
+  std::set<std::string> _resumed; ///< names of the files resume() continues (append to them)
 };
 
 } // namespace couplet::solid::output

@@ -1,0 +1,3 @@
+list(APPEND COUPLET_SOLID_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/ModelFingerprint.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/RestartFile.cpp)
