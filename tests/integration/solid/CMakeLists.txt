@@ -53,3 +53,9 @@ set_tests_properties(integration.solid-cantilever integration.solid-cantilever-s
                      integration.solid-element-output-unsupported
                      integration.solid-static-velocity-unsupported
                      PROPERTIES LABELS integration TIMEOUT 60)
+# --restart: a run split in two (the first half from a deck with a shorter *DYNAMIC step)
+# writes the same files as the run through (run-solid-restart.sh).
+add_test(NAME integration.solid-restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run-solid-restart.sh ${solid}
+                 ${CMAKE_CURRENT_SOURCE_DIR}/restart.inp ${CMAKE_CURRENT_BINARY_DIR}/work/restart)
+set_tests_properties(integration.solid-restart PROPERTIES LABELS integration TIMEOUT 60)

@@ -146,7 +146,7 @@ std::string runKilled(const fs::path &deck, const std::string &trigger)
 }
 
 const std::vector<std::string> outputFiles{"job.dat", "job.TIP.csv", "job.TIP.v.csv", "job.ROOT.rf.csv",
-                                           "job.pvd", "job.restart"};
+                                           "job.pvd"};
 
 /// The uninterrupted job and one killed where the log shows @p trigger, then restarted:
 /// the restart line, the final states and every output file must agree.
@@ -184,6 +184,8 @@ void expectRestartMatches(const std::string &trigger, const std::string &restart
   EXPECT_EQ(restarted.state().increment, reference.state().increment);
   for (const std::string &name : outputFiles)
     EXPECT_EQ(readFile(killed / name), readFile(through / name)) << name;
+  // The last restart files (written at the end of step 2) agree too.
+  EXPECT_TRUE(readFile(killed / "job.restart") == readFile(through / "job.restart"));
   for (const auto &entry : fs::directory_iterator(through.path())) {
     if (entry.path().extension() == ".vtu") {
       EXPECT_EQ(readFile(killed / entry.path().filename().string()), readFile(entry.path())) << entry.path();
