@@ -145,22 +145,29 @@ std::string runKilled(const fs::path &deck, const std::string &trigger)
   return buffer.text();
 }
 
-const std::vector<std::string> outputFiles{"job.dat", "job.TIP.csv", "job.TIP.v.csv", "job.ROOT.rf.csv",
-                                           "job.pvd"};
-
-/// The uninterrupted job and one killed where the log shows @p trigger, then restarted:
-/// the restart line, the final states and every output file must agree.
-void expectRestartMatches(const std::string &trigger, const std::string &restartLine, std::size_t firstStep)
+/// The names of the files in @p dir.
+std::vector<std::string> fileNames(const fs::path &dir)
 {
-  const Cantilever beam;
+  std::vector<std::string> names;
+  for (const auto &entry : fs::directory_iterator(dir))
+    names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+/// The uninterrupted job of @p deck and one killed where the log shows @p trigger, then
+/// restarted: the restart line, the final states and every file must agree.
+void expectRestartMatches(const std::string &deck, const std::string &trigger, const std::string &restartLine,
+                          std::size_t firstStep)
+{
   TempDir through("through");
-  writeFile(through / "job.inp", beam.deck());
+  writeFile(through / "job.inp", deck);
   std::ostringstream throughLog;
   SolidJob reference((through / "job.inp").string(), throughLog);
   reference.run();
 
   TempDir killed("killed");
-  writeFile(killed / "job.inp", beam.deck());
+  writeFile(killed / "job.inp", deck);
   runKilled(killed / "job.inp", trigger);
   ASSERT_TRUE(fs::exists(killed / "job.restart"));
   EXPECT_FALSE(fs::exists(killed / "job.restart.tmp"));
@@ -182,14 +189,15 @@ void expectRestartMatches(const std::string &trigger, const std::string &restart
   EXPECT_EQ(values(restarted.state().acceleration), values(reference.state().acceleration));
   EXPECT_EQ(restarted.state().totalTime, reference.state().totalTime);
   EXPECT_EQ(restarted.state().increment, reference.state().increment);
-  for (const std::string &name : outputFiles)
-    EXPECT_EQ(readFile(killed / name), readFile(through / name)) << name;
-  // The last restart files (written at the end of step 2) agree too.
-  EXPECT_TRUE(readFile(killed / "job.restart") == readFile(through / "job.restart"));
-  for (const auto &entry : fs::directory_iterator(through.path())) {
-    if (entry.path().extension() == ".vtu") {
-      EXPECT_EQ(readFile(killed / entry.path().filename().string()), readFile(entry.path())) << entry.path();
-    }
+  // Every file: JOB.dat, the CSV files, JOB.pvd, the VTU frames, the last restart file.
+  const std::vector<std::string> names = fileNames(through.path());
+  EXPECT_EQ(fileNames(killed.path()), names);
+  EXPECT_GE(names.size(), 4U);
+  for (const std::string &name : names) {
+    if (name == "job.restart")
+      EXPECT_TRUE(readFile(killed / name) == readFile(through / name)) << name; // binary
+    else
+      EXPECT_EQ(readFile(killed / name), readFile(through / name)) << name;
   }
 }
 
@@ -198,13 +206,27 @@ TEST(Restart, KilledMidStepContinuesBitForBit)
   // Killed in increment 5 of the dynamic step (dt 0.01, 0.01, then growing), after the
   // restart file of increment 3 and the outputs of increment 4 (RF, VTU frame) were
   // written, which the restart drops and writes again.
-  expectRestartMatches("  increment 5:", "(step 2, increment 3)", 1);
+  expectRestartMatches(Cantilever().deck(), "  increment 5:", "(step 2, increment 3)", 1);
+}
+
+TEST(Restart, KilledInAStaticStepContinuesTheRampBitForBit)
+{
+  // Step 2 ramps a prescribed tip displacement from where step 1 left it: the restart
+  // needs the displacement at the start of the step.
+  const Cantilever beam;
+  std::string deck = beam.deck("");
+  const std::size_t second = deck.find("*STEP, NLGEOM\n*DYNAMIC, ALPHA=-0.1");
+  ASSERT_NE(second, std::string::npos);
+  deck = deck.substr(0, second) +
+         "*STEP, NLGEOM\n*STATIC\n0.25, 1.0\n*BOUNDARY\nTIP, 2, 2, -0.9\n*NODE PRINT, NSET=TIP\nU\n"
+         "*NODE PRINT, NSET=ROOT\nRF\n*NODE FILE\nU, RF\n*RESTART, WRITE, FREQUENCY=2\n*END STEP\n";
+  expectRestartMatches(deck, "  increment 3:", "(step 2, increment 2)", 1);
 }
 
 TEST(Restart, FileAtTheEndOfAStepContinuesWithTheNext)
 {
   // Killed as step 3 starts: the last restart file is that of step 2's last increment.
-  expectRestartMatches("step 3 (", "(step 2, increment ", 2);
+  expectRestartMatches(Cantilever().deck(), "step 3 (", "(step 2, increment ", 2);
 }
 
 TEST(Restart, TheStandaloneCommandLineTakesRestart)
