@@ -326,7 +326,8 @@ class Case:
             raise CaseError(f"--max-time {args.max_time:g}: give a time > 0")
         max_time = args.max_time if args.max_time is not None else self.quick_max_time if args.quick else None
         if max_time is not None:
-            config = os.path.splitext(self.config)[0] + (".quick.xml" if args.quick else ".part.xml")
+            config = os.path.splitext(self.config)[0] + (".quick.xml" if args.quick and args.max_time is None
+                                                         else ".part.xml")
             try:
                 write_quick_config(self.config, config, max_time)
             except ValueError as e:
@@ -358,8 +359,8 @@ class Case:
         wall = time.monotonic() - start
         if code == 0:
             wall = self._record_part(args, info, wall)
-        full_end = read_coupling_config(self.config)["max_time"] if args.max_time is not None else None
-        if code == 0 and not args.quick and full_end is not None and args.max_time < full_end - 1e-9 * full_end:
+        full_end = self.quick_max_time if args.quick else read_coupling_config(self.config)["max_time"]
+        if code == 0 and args.max_time is not None and full_end is not None and args.max_time < full_end * (1 - 1e-9):
             # A part of a long run: its results are judged once the run has reached its end.
             lines = ["", self._timings(Run(self, False, config, info, wall), progress)]
             for p in self.participants:

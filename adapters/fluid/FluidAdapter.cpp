@@ -52,7 +52,10 @@ void FluidAdapter::defineMeshes(Participant &participant)
     const bool points = i.config.location == Location::Points;
     std::vector<Eigen::Vector3d> items;
     try {
-      items = points ? solver.patchPoints(i.config.patch) : solver.patchFaceCentres(i.config.patch);
+      // The coupling mesh is the patch as read, also when a restart has moved it: the
+      // structure defines its mesh undeformed, and the mappings must be those of the first run.
+      const auto initial = fluid::flow::PimpleSolver::Positions::Initial;
+      items = points ? solver.patchPoints(i.config.patch, initial) : solver.patchFaceCentres(i.config.patch, initial);
       if (points && !i.config.read.empty()) // a patch the mesh motion does not couple fails here, not later
         solver.setPatchDisplacement(i.config.patch, std::vector<Eigen::Vector3d>(items.size(), Eigen::Vector3d::Zero()));
     } catch (const std::exception &e) {

@@ -45,7 +45,7 @@ SolidAdapter::SolidAdapter(const AdapterConfig &config, solid::job::SolidJob &jo
       fail(c.write.front(), "write displacements at the nodes (`nodes-mesh:` or `location: points`)");
     _interfaces.push_back({c, nodesOf(c), nullptr, 1.0});
   }
-  startStep(0);
+  startStep(_job.firstStep()); // after a restart: the step of the restart file, mid-step
   if (!_solver)
     throw AdapterError(config.file + ": the deck has no *STATIC or *DYNAMIC step to couple; add one (e.g. *STEP, "
                                      "NLGEOM / *DYNAMIC, DIRECT)");
@@ -177,6 +177,9 @@ void SolidAdapter::windowComplete() { _job.writeIncrement(*_solver, _solver->fin
 
 void SolidAdapter::finish()
 {
+  // A coupling that ends inside the step (a part of a long run, --max-time) leaves a
+  // restart file of its end to go on from.
+  _job.writeRestart(*_solver);
   _job.endTimeStep(*_solver);
   std::cout.flush();
 }

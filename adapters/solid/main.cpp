@@ -2,10 +2,10 @@
 // couplet-solid: the structure solver, standalone or coupled.
 //
 //   couplet-solid JOB[.inp] [--restart [FILE]]                     standalone (solvers/solid)
-//   couplet-solid JOB.inp --adapter ADAPTER.yml [--config FILE]    coupled (SolidAdapter)
+//   couplet-solid JOB.inp --adapter ADAPTER.yml [--config FILE] [--restart [FILE]]
+//                                                                  coupled (SolidAdapter)
 #include "SolidAdapter.hpp"
 #include "adapter/AdapterConfig.hpp"
-#include "adapter/AdapterError.hpp"
 #include "adapter/CommandLine.hpp"
 #include "adapter/CouplingLoop.hpp"
 
@@ -29,11 +29,8 @@ int main(int argc, char **argv)
   if (!coupled)
     return solid::job::standalone(args);
   return solid::job::runGuarded([&] {
-    if (coupled->restart)
-      throw adapter::AdapterError("couplet-solid cannot restart yet: the structure solver writes no restart files; "
-                                  "run the coupled case from the beginning");
     const adapter::AdapterConfig config = adapter::readAdapterConfig(coupled->adapterFile, coupled->couplingConfig);
-    solid::job::SolidJob job(coupled->input, std::cout);
+    solid::job::SolidJob job(coupled->input, std::cout, coupled->restart);
     adapter::SolidAdapter solidAdapter(config, job);
     adapter::CouplingLoop::run(config, solidAdapter, std::cout);
     std::cout << "couplet-solid: done\n";

@@ -180,7 +180,7 @@ add_subdirectory(fluid)
 # `couplet check` on every coupling configuration shipped in config-examples/ (the issue's
 # "couplet check must pass on every shipped config"); a new case is covered by the glob.
 file(GLOB_RECURSE shipped_configs ${PROJECT_SOURCE_DIR}/config-examples/*couplet-config*.xml)
-list(FILTER shipped_configs EXCLUDE REGEX "\\.(quick|accel-[^.]*)\\.xml$")
+list(FILTER shipped_configs EXCLUDE REGEX "\\.(quick|part|accel-[^.]*)\\.xml$")
 foreach(config ${shipped_configs})
   file(RELATIVE_PATH name ${PROJECT_SOURCE_DIR}/config-examples ${config})
   string(REGEX REPLACE "[/.]" "-" name "${name}")

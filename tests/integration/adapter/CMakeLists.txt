@@ -25,3 +25,9 @@ add_test(NAME integration.adapter-solid-adapter-without-file
 set_tests_properties(integration.adapter-fluid-bad-key integration.adapter-solid-bad-key
                      integration.adapter-fluid-config-without-adapter integration.adapter-solid-adapter-without-file
                      PROPERTIES LABELS integration TIMEOUT 30)
+# A coupled run in two parts (run --max-time, then run --restart) equals the run through:
+# both solvers' restart files and the library's start time (Participant::setStartTime).
+add_test(NAME integration.adapter-coupled-restart
+         COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check-coupled-restart.py ${CMAKE_BINARY_DIR})
+set_tests_properties(integration.adapter-coupled-restart PROPERTIES LABELS integration TIMEOUT 300
+                     RESOURCE_LOCK perpendicular-flap-case ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)

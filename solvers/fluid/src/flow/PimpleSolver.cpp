@@ -6,6 +6,7 @@
 #include "fv/FvMatrix.hpp"
 #include "fv/Interpolation.hpp"
 #include "mesh/SweptVolume.hpp"
+#include "mesh/PolyMeshGeometry.hpp"
 #include "util/FluidError.hpp"
 
 #include <algorithm>
@@ -68,6 +69,7 @@ PimpleSolver::PimpleSolver(const config::CaseConfig &config, mesh::PolyMesh mesh
   if (config.motion)
     _motion = std::make_unique<motion::LaplacianMotion>(_mesh, _geometry, *config.motion);
   _time = config.time.start;
+  _initialPoints = _mesh.points();
   const std::size_t nFaces = static_cast<std::size_t>(_mesh.faceCount());
   _phi.assign(nFaces, 0.0);
   _uf.assign(nFaces, Eigen::Vector3d::Zero());
@@ -588,10 +590,16 @@ Force PimpleSolver::force(const std::vector<std::string> &patches) const
   return total;
 }
 
-std::vector<Eigen::Vector3d> PimpleSolver::patchFaceCentres(const std::string &name) const
+std::vector<Eigen::Vector3d> PimpleSolver::patchFaceCentres(const std::string &name, Positions at) const
 {
   const mesh::Patch &patch = _mesh.patch(name);
-  const auto first = _mesh.faceCentres().begin() + patch.start;
+  if (at == Positions::Current || _initialPoints == _mesh.points()) {
+    const auto first = _mesh.faceCentres().begin() + patch.start;
+    return std::vector<Eigen::Vector3d>(first, first + patch.size);
+  }
+  std::vector<Eigen::Vector3d> centres, areas;
+  mesh::PolyMeshGeometry::faces(_initialPoints, _mesh.faceOffsets(), _mesh.facePoints(), centres, areas);
+  const auto first = centres.begin() + patch.start;
   return std::vector<Eigen::Vector3d>(first, first + patch.size);
 }
 
@@ -602,8 +610,9 @@ std::vector<Eigen::Vector3d> PimpleSolver::patchFaceAreas(const std::string &nam
   return std::vector<Eigen::Vector3d>(first, first + patch.size);
 }
 
-std::vector<Eigen::Vector3d> PimpleSolver::patchPoints(const std::string &name) const
+std::vector<Eigen::Vector3d> PimpleSolver::patchPoints(const std::string &name, Positions at) const
 {
+  const std::vector<Eigen::Vector3d> &points = at == Positions::Initial ? _initialPoints : _mesh.points();
   const mesh::Patch &patch = _mesh.patch(name);
   std::vector<int> ids;
   for (int f = patch.start; f < patch.start + patch.size; ++f)
@@ -614,7 +623,7 @@ std::vector<Eigen::Vector3d> PimpleSolver::patchPoints(const std::string &name) 
   std::vector<Eigen::Vector3d> x;
   x.reserve(ids.size());
   for (int i : ids)
-    x.push_back(_mesh.points()[static_cast<std::size_t>(i)]);
+    x.push_back(points[static_cast<std::size_t>(i)]);
   return x;
 }
 

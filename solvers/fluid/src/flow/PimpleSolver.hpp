@@ -75,12 +75,15 @@ public:
   Force force(const std::vector<std::string> &patches) const;
   /// Interface queries for a coupling adapter (names are mesh patches; the solver itself
   /// knows nothing of coupling):
+  /// Where patchFaceCentres and patchPoints take the points: the current mesh, or the
+  /// mesh as read (the reference configuration of a coupling mesh, also after a restart).
+  enum class Positions { Current, Initial };
   /// Centres and area vectors (outward from the fluid) of the faces of @p patch.
-  std::vector<Eigen::Vector3d> patchFaceCentres(const std::string &patch) const;
+  std::vector<Eigen::Vector3d> patchFaceCentres(const std::string &patch, Positions at = Positions::Current) const;
   std::vector<Eigen::Vector3d> patchFaceAreas(const std::string &patch) const;
-  /// Current coordinates of the points of @p patch, ascending by mesh point index: the
-  /// order setPatchDisplacement takes.
-  std::vector<Eigen::Vector3d> patchPoints(const std::string &patch) const;
+  /// Coordinates of the points of @p patch, ascending by mesh point index: the order
+  /// setPatchDisplacement takes.
+  std::vector<Eigen::Vector3d> patchPoints(const std::string &patch, Positions at = Positions::Current) const;
   /// Sets the displacement (from the initial mesh) of the points of a `coupled` patch of
   /// the mesh motion; the next solve() moves the mesh.
   /// @throws FluidError without mesh motion, for a patch that is not coupled, or a count
@@ -127,6 +130,7 @@ private:
   std::vector<Eigen::Vector3d> _uf;
   std::vector<Eigen::Vector3d> _u0, _u00, _uf0, _uf00;
   std::vector<Eigen::Vector3d> _points0;
+  std::vector<Eigen::Vector3d> _initialPoints; ///< the points as read
   std::vector<Eigen::Vector3d> _boundaryCentres0; ///< boundary face centres at _points0 (moving meshes)
   std::vector<double> _v0, _v00, _swept, _swept0, _meshPhi;
   double _time = 0.0, _dt = 0.0, _dt0 = 0.0;

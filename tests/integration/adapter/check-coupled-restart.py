@@ -1,0 +1,89 @@
+#!/usr/bin/env python3
+# SPDX-License-Identifier: LGPL-3.0-or-later
+"""check-coupled-restart.py BUILD_DIR: the perpendicular flap's --quick run (20 windows), once
+through and once in two parts (`run --max-time 0.1`, then `run --restart`): couplet-fluid and
+couplet-solid continue from their restart files and the library from t = 0.1
+(Participant::setStartTime). With the coupling converged tightly (1e-7, initial data on), the
+two runs agree at every window to round-off and solver tolerance (1e-6 of the largest tip
+displacement); the watch-point and iteration logs continue, and run-parts.txt has both parts.
+It runs in the case folder (the runner writes there), with a coupling config of its own."""
+import os
+import re
+import shutil
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.normpath(os.path.join(HERE, "..", "..", ".."))
+FLAP = os.path.join(ROOT, "config-examples", "perpendicular-flap")
+sys.path.insert(0, os.path.join(ROOT, "tools"))
+import couplet_case as cc  # noqa: E402
+
+CONFIG = "couplet-config.restart-test.part.xml"  # git-ignored, skipped by the `couplet check` tests
+TIP = os.path.join(FLAP, "solid", "couplet-Solid-watchpoint-Flap-Tip.log")
+ITERATIONS = os.path.join(FLAP, "solid", "couplet-Solid-iterations.log")
+
+
+def fail(message):
+    print(f"FAILED: {message}")
+    sys.exit(1)
+
+
+def rows(path):
+    with open(path) as f:
+        return [[float(x) for x in line.split()] for line in list(f)[1:]]
+
+
+def run(build, *args):
+    case = cc.Case(os.path.join(FLAP, "run"), config=CONFIG, quick_max_time=0.2)
+    case.participant("Fluid", "couplet-fluid", ["fluid.yml", "--adapter", "adapter.yml"], cwd="fluid")
+    case.participant("Solid", "couplet-solid", ["flap.inp", "--adapter", "adapter.yml"], cwd="solid")
+    print(f"run --quick {' '.join(args)}", flush=True)
+    code = case.main(["--quick", "--build", build, "--timeout", "120", *args])
+    if code != 0:
+        fail(f"run --quick {' '.join(args)} exited {code}")
+
+
+def main():
+    build = os.path.abspath(sys.argv[1])
+    with open(os.path.join(FLAP, "couplet-config.xml")) as f:
+        text = f.read()
+    text, n = re.subn(r'(<relative-convergence-measure [^>]*limit=)"[^"]*"', r'\1"1e-7"', text)
+    text = re.sub(r'<max-iterations value="[^"]*"', '<max-iterations value="200"', text)
+    text = re.sub(r'(<exchange [^>]*?)\s*/>', r'\1 initialize="true" />', text)
+    if n != 2:
+        fail(f"expected two convergence measures in the flap's couplet-config.xml, found {n}")
+    with open(os.path.join(FLAP, CONFIG), "w") as f:
+        f.write(text)
+    try:
+        run(build)
+        whole = rows(TIP)
+        run(build, "--max-time", "0.1")
+        run(build, "--restart")
+        parts = rows(TIP)
+        iterations = rows(ITERATIONS)
+    finally:
+        os.remove(os.path.join(FLAP, CONFIG))
+    if len(whole) != 21 or len(parts) != 21:
+        fail(f"expected t = 0 and 20 windows in both watch-point logs, got {len(whole)} and {len(parts)} rows")
+    scale = max(abs(r[3]) for r in whole)
+    worst = max(abs(a[3] - b[3]) for a, b in zip(whole, parts)) / scale
+    print(f"largest difference of the tip x-displacement, restarted vs. through: {worst:.2e} of {scale:.4g} m")
+    if any(abs(a[0] - b[0]) > 1e-12 for a, b in zip(whole, parts)):
+        fail("the restarted run's watch-point times differ from the run through")
+    if worst > 1e-6:
+        fail("the restarted run does not continue the run through")
+    if [int(r[0]) for r in iterations] != list(range(1, 21)):
+        fail("the iterations log must list windows 1-20 once each across the restart")
+    with open(os.path.join(FLAP, "run-parts.txt")) as f:
+        if len([line for line in f if line.startswith("part ")]) != 2:
+            fail("run-parts.txt must list the two parts")
+    for log, text in (("fluid/Fluid.log", "restart from results/fluid.restart at t = 0.1"),
+                      ("solid/Solid.log", "restart from flap.restart at t = 0.1")):
+        with open(os.path.join(FLAP, log)) as f:
+            if text not in f.read():
+                fail(f"{log} does not say '{text}'")
+    print("coupled restart: PASS")
+
+
+if __name__ == "__main__":
+    main()
