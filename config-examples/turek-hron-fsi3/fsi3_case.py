@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: LGPL-3.0-or-later
-"""Turek-Hron FSI3 as a coupled case, shared by ./run (coarse) and ./run-fine.
+"""Turek-Hron FSI3 as a coupled case, shared by ./run (coarse), ./run-medium and ./run-fine.
 
 The report takes u_x(A), u_y(A) from the structure's watch point A (couplet-Solid-watchpoint-A.log)
 and drag and lift on cylinder + flap from the fluid's forces-obstacle.csv (N per unit depth), and
@@ -9,6 +9,7 @@ With --quick the run's last values are compared with a stored trace of the same 
 """
 import csv
 import os
+import subprocess
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
@@ -112,3 +113,23 @@ def plots(run, series):
                   ("Featflow max", ends, [scale * (mean + amplitude)] * 2),
                   ("Featflow min", ends, [scale * (mean - amplitude)] * 2)],
                  title=f"Turek-Hron FSI3: {name}")
+
+
+# The goals of the issue for the accurate levels, as relative tolerances against Featflow.
+GOALS = {("u_y(A)", "amplitude"): 0.02, ("u_y(A)", "frequency"): 0.01, ("u_x(A)", "frequency"): 0.01,
+         ("drag", "mean"): 0.01, ("drag", "amplitude"): 0.10, ("lift", "amplitude"): 0.10}
+
+
+def run_level(run_file, level):
+    """./run-medium, ./run-fine: the case on a CFD mesh level of ../turek-hron-cfd (made with gmsh
+    into runs/ when missing), with fluid/fluid-LEVEL.yml, solid/flap-LEVEL.inp and
+    couplet-config-LEVEL.xml, judged against Featflow with GOALS. Returns the exit code."""
+    here = os.path.dirname(os.path.abspath(run_file))
+    mesh = os.path.join(here, "runs", f"turek-hron-cfd-{level}.msh")
+    if not os.path.isfile(mesh):
+        print(f"{os.path.basename(run_file)}: meshing {mesh} (gmsh)", flush=True)
+        subprocess.run([sys.executable, os.path.join(here, "..", "turek-hron-cfd", "make-mesh.py"), "--level", level,
+                        "--output", mesh], check=True)
+    case = make_case(run_file, f"fluid-{level}.yml", f"flap-{level}.inp", f"results-{level}", GOALS, None,
+                     config=f"couplet-config-{level}.xml")
+    return case.main()

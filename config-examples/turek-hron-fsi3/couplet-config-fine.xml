@@ -1,0 +1,64 @@
+<?xml version="1.0" encoding="UTF-8" ?>
+<!-- Turek-Hron FSI3, fine: couplet-fluid (65503 cells) and couplet-solid (40 x 4 C3D20R), window 0.0005 s,
+     parallel-implicit with IQN-ILS (preCICE v3 dialect).
+     The fluid maps both ways: its face forces onto the structure's nodes (conservative), the
+     structure's displacements onto its flap points (consistent). 2D meshes: x, y; forces per
+     unit depth. -->
+<precice-configuration>
+  <data:vector name="Force" />
+  <data:vector name="Displacement" />
+
+  <mesh name="Fluid-Mesh-Centres" dimensions="2">
+    <use-data name="Force" />
+  </mesh>
+  <mesh name="Fluid-Mesh-Nodes" dimensions="2">
+    <use-data name="Displacement" />
+  </mesh>
+  <mesh name="Solid-Mesh" dimensions="2">
+    <use-data name="Force" />
+    <use-data name="Displacement" />
+  </mesh>
+
+  <participant name="Fluid">
+    <provide-mesh name="Fluid-Mesh-Centres" />
+    <provide-mesh name="Fluid-Mesh-Nodes" />
+    <receive-mesh name="Solid-Mesh" from="Solid" />
+    <write-data name="Force" mesh="Fluid-Mesh-Centres" />
+    <read-data name="Displacement" mesh="Fluid-Mesh-Nodes" />
+    <mapping:rbf-global-direct direction="write" from="Fluid-Mesh-Centres" to="Solid-Mesh" constraint="conservative">
+      <basis-function:thin-plate-splines />
+    </mapping:rbf-global-direct>
+    <mapping:rbf-global-direct direction="read" from="Solid-Mesh" to="Fluid-Mesh-Nodes" constraint="consistent">
+      <basis-function:thin-plate-splines />
+    </mapping:rbf-global-direct>
+  </participant>
+
+  <participant name="Solid">
+    <provide-mesh name="Solid-Mesh" />
+    <read-data name="Force" mesh="Solid-Mesh" />
+    <write-data name="Displacement" mesh="Solid-Mesh" />
+    <watch-point name="A" mesh="Solid-Mesh" coordinate="0.6;0.2" />
+  </participant>
+
+  <m2n:sockets acceptor="Fluid" connector="Solid" exchange-directory=".." />
+
+  <coupling-scheme:parallel-implicit>
+    <participants first="Fluid" second="Solid" />
+    <max-time value="10.0" />
+    <time-window-size value="0.0005" />
+    <max-iterations value="50" />
+    <exchange data="Force" mesh="Solid-Mesh" from="Fluid" to="Solid" />
+    <exchange data="Displacement" mesh="Solid-Mesh" from="Solid" to="Fluid" />
+    <relative-convergence-measure data="Force" mesh="Solid-Mesh" limit="1e-3" />
+    <relative-convergence-measure data="Displacement" mesh="Solid-Mesh" limit="1e-3" />
+    <acceleration:IQN-ILS>
+      <data name="Displacement" mesh="Solid-Mesh" />
+      <data name="Force" mesh="Solid-Mesh" />
+      <preconditioner type="residual-sum" />
+      <initial-relaxation value="0.1" />
+      <max-used-iterations value="50" />
+      <time-windows-reused value="10" />
+      <filter type="QR2" limit="1e-3" />
+    </acceleration:IQN-ILS>
+  </coupling-scheme:parallel-implicit>
+</precice-configuration>
