@@ -1,1 +1,1 @@
-couplet_add_unit_test(NAME test-util SOURCES SuggestTest.cpp)
+couplet_add_unit_test(NAME test-util SOURCES SuggestTest.cpp TableWriterTest.cpp)
