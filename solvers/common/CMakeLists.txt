@@ -6,6 +6,8 @@
 add_library(couplet_solver_common STATIC
   src/common/AtomicFile.cpp
   src/common/Base64.cpp
+  src/common/BinaryReader.cpp
+  src/common/BinaryWriter.cpp
   src/common/IoError.cpp
   src/common/PvdSeries.cpp
   src/common/RestartTime.cpp

@@ -2,11 +2,12 @@
 #include "output/FlowStateFile.hpp"
 
 #include "common/AtomicFile.hpp"
+#include "common/BinaryReader.hpp"
+#include "common/BinaryWriter.hpp"
 #include "common/IoError.hpp"
 #include "util/FluidError.hpp"
 
 #include <cstdint>
-#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -20,15 +21,10 @@ constexpr char trailer[9] = "CPLFSEND";
 /// What an array of the state is indexed by, to check its length against the mesh.
 enum class Kind { Cells, Faces, BoundaryFaces, Points, Any };
 
-class Writer {
+/// The state's arrays: name, length, components, values.
+class Writer : public common::BinaryWriter {
 public:
-  explicit Writer(std::ostream &out) : _out(out) {}
-  template <class T> void value(T v) { _out.write(reinterpret_cast<const char *>(&v), sizeof v); }
-  void text(const std::string &s)
-  {
-    value(static_cast<std::uint32_t>(s.size()));
-    _out.write(s.data(), static_cast<std::streamsize>(s.size()));
-  }
+  using common::BinaryWriter::BinaryWriter;
   void array(const std::string &name, const std::vector<double> &v) { raw(name, v.data(), v.size(), 1); }
   void array(const std::string &name, const std::vector<Eigen::Vector3d> &v)
   {
@@ -41,40 +37,19 @@ private:
     text(name);
     value(static_cast<std::uint64_t>(n));
     value(width);
-    _out.write(reinterpret_cast<const char *>(data), static_cast<std::streamsize>(n * width * sizeof(double)));
+    doubles(data, n * width);
   }
-  std::ostream &_out;
 };
 
-class Reader {
+/// Reads the arrays back, their lengths checked against the mesh.
+class Reader : public common::BinaryReader {
 public:
-  Reader(std::istream &in, std::string path, const mesh::MeshFingerprint &mesh) : _in(in), _path(std::move(path)), _mesh(mesh) {}
-
-  template <class T> T value()
+  Reader(std::istream &in, const std::string &path, const mesh::MeshFingerprint &mesh)
+      : common::BinaryReader(in, path + ": not a restart file of this couplet-fluid: "), _mesh(mesh)
   {
-    T v{};
-    _in.read(reinterpret_cast<char *>(&v), sizeof v);
-    if (!_in)
-      fail("the file ends early (cut short while it was copied?)");
-    return v;
-  }
-  std::string text()
-  {
-    const auto n = value<std::uint32_t>();
-    if (n > 4096)
-      fail("a name of " + std::to_string(n) + " bytes: the file is damaged");
-    std::string s(n, '\0');
-    _in.read(s.data(), n);
-    if (!_in)
-      fail("the file ends early (cut short while it was copied?)");
-    return s;
   }
   void array(const std::string &name, Kind kind, std::vector<double> &v) { raw(name, kind, 1, v); }
   void array(const std::string &name, Kind kind, std::vector<Eigen::Vector3d> &v) { raw(name, kind, 3, v); }
-  [[noreturn]] void fail(const std::string &what) const
-  {
-    throw FluidError(_path + ": not a restart file of this couplet-fluid: " + what);
-  }
 
 private:
   template <class T> void raw(const std::string &name, Kind kind, std::uint32_t width, std::vector<T> &v)
@@ -97,12 +72,8 @@ private:
     if (expected < 0 && static_cast<std::int64_t>(n) > _mesh.points)
       fail("the array '" + name + "' has " + std::to_string(n) + " entries, more than the mesh's points");
     v.resize(n);
-    _in.read(reinterpret_cast<char *>(v.data()), static_cast<std::streamsize>(n * sizeof(T)));
-    if (!_in)
-      fail("the file ends early in the array '" + name + "'");
+    doubles(reinterpret_cast<double *>(v.data()), n * width, name);
   }
-  std::istream &_in;
-  std::string _path;
   const mesh::MeshFingerprint &_mesh;
 };
 
@@ -113,7 +84,7 @@ void FlowStateFile::write(const std::filesystem::path &path, const flow::FlowSta
   try {
     common::AtomicFile file(path.string());
     Writer w(file.stream());
-    file.stream().write(magic, 8);
+    w.tag(magic);
     w.value(mesh.hash);
     for (std::int64_t n : {mesh.cells, mesh.faces, mesh.internalFaces, mesh.points})
       w.value(n);
@@ -146,7 +117,7 @@ void FlowStateFile::write(const std::filesystem::path &path, const flow::FlowSta
       w.text(name);
       w.array("coupled", displacement);
     }
-    file.stream().write(trailer, 8);
+    w.tag(trailer);
     file.commit();
   } catch (const common::IoError &e) {
     throw FluidError(e.what());
@@ -159,11 +130,17 @@ flow::FlowState FlowStateFile::read(const std::filesystem::path &path, const mes
   if (!in)
     throw FluidError("cannot read the restart file '" + path.string() +
                      "': check the path (couplet-fluid writes it as <output directory>/<case>.restart)");
+  try {
+    return read(in, path, mesh);
+  } catch (const common::IoError &e) {
+    throw FluidError(e.what());
+  }
+}
+
+flow::FlowState FlowStateFile::read(std::istream &in, const std::filesystem::path &path, const mesh::MeshFingerprint &mesh)
+{
   Reader r(in, path.string(), mesh);
-  char head[8];
-  in.read(head, 8);
-  if (!in || std::memcmp(head, magic, 8) != 0)
-    r.fail("it does not start with " + std::string(magic));
+  r.expectMagic(magic);
   mesh::MeshFingerprint written;
   written.hash = r.value<std::uint64_t>();
   written.cells = r.value<std::int64_t>();
@@ -211,12 +188,7 @@ flow::FlowState FlowStateFile::read(const std::filesystem::path &path, const mes
     const std::string name = r.text();
     r.array("coupled", Kind::Any, s.motion.coupled[name]);
   }
-  char tail[8];
-  in.read(tail, 8);
-  if (!in || std::memcmp(tail, trailer, 8) != 0)
-    r.fail("it does not end with " + std::string(trailer) + " (cut short?)");
-  if (in.peek() != std::char_traits<char>::eof())
-    r.fail("bytes after " + std::string(trailer));
+  r.expectTrailer(trailer);
   return s;
 }
 

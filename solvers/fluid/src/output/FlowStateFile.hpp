@@ -5,6 +5,7 @@
 #include "mesh/MeshFingerprint.hpp"
 
 #include <filesystem>
+#include <istream>
 
 namespace couplet::fluid::output {
 
@@ -29,6 +30,9 @@ public:
   ///         this version, is cut short, or belongs to another mesh (sizes or hash), with
   ///         what to do about it.
   static flow::FlowState read(const std::filesystem::path &path, const mesh::MeshFingerprint &mesh);
+
+private:
+  static flow::FlowState read(std::istream &in, const std::filesystem::path &path, const mesh::MeshFingerprint &mesh);
 };
 
 } // namespace couplet::fluid::output

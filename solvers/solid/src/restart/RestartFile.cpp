@@ -2,10 +2,11 @@
 #include "restart/RestartFile.hpp"
 
 #include "common/AtomicFile.hpp"
+#include "common/BinaryReader.hpp"
+#include "common/BinaryWriter.hpp"
 #include "common/IoError.hpp"
 #include "util/SolidError.hpp"
 
-#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -15,48 +16,25 @@ namespace {
 constexpr char magic[9] = "CPLSRS01";
 constexpr char trailer[9] = "CPLSREND";
 
-class Writer {
+/// The state's vectors: name, length, values.
+class Writer : public common::BinaryWriter {
 public:
-  explicit Writer(std::ostream &out) : _out(out) {}
-  template <class T> void value(T v) { _out.write(reinterpret_cast<const char *>(&v), sizeof v); }
-  void text(const std::string &s)
-  {
-    value(static_cast<std::uint32_t>(s.size()));
-    _out.write(s.data(), static_cast<std::streamsize>(s.size()));
-  }
+  using common::BinaryWriter::BinaryWriter;
   void array(const std::string &name, const Eigen::VectorXd &v)
   {
     text(name);
     value(static_cast<std::uint64_t>(v.size()));
-    _out.write(reinterpret_cast<const char *>(v.data()), static_cast<std::streamsize>(v.size() * sizeof(double)));
+    doubles(v.data(), static_cast<std::size_t>(v.size()));
   }
-
-private:
-  std::ostream &_out;
 };
 
-class Reader {
+/// Reads the vectors back, their lengths checked against the model's dofs.
+class Reader : public common::BinaryReader {
 public:
-  Reader(std::istream &in, std::string path) : _in(in), _path(std::move(path)) {}
-
-  template <class T> T value()
+  Reader(std::istream &in, const std::string &path)
+      : common::BinaryReader(in, path + ": not a restart file of this couplet-solid: ",
+                             "; restart from a <job>.restart that couplet-solid wrote (*RESTART, WRITE in a step)")
   {
-    T v{};
-    _in.read(reinterpret_cast<char *>(&v), sizeof v);
-    if (!_in)
-      fail("the file ends early (cut short while it was written or copied?)");
-    return v;
-  }
-  std::string text()
-  {
-    const auto n = value<std::uint32_t>();
-    if (n > 4096)
-      fail("a name of " + std::to_string(n) + " bytes: the file is damaged");
-    std::string s(n, '\0');
-    _in.read(s.data(), n);
-    if (!_in)
-      fail("the file ends early (cut short while it was written or copied?)");
-    return s;
   }
   void array(const std::string &name, std::int64_t dofs, Eigen::VectorXd &v)
   {
@@ -68,19 +46,8 @@ public:
       fail("the array '" + name + "' has " + std::to_string(n) + " entries where the model has " +
            std::to_string(dofs) + " dofs");
     v.resize(static_cast<Eigen::Index>(n));
-    _in.read(reinterpret_cast<char *>(v.data()), static_cast<std::streamsize>(n * sizeof(double)));
-    if (!_in)
-      fail("the file ends early in the array '" + name + "' (cut short?)");
+    doubles(v.data(), n, name);
   }
-  [[noreturn]] void fail(const std::string &what) const
-  {
-    throw SolidError(_path + ": not a restart file of this couplet-solid: " + what +
-                     "; restart from a <job>.restart that couplet-solid wrote (*RESTART, WRITE in a step)");
-  }
-
-private:
-  std::istream &_in;
-  std::string _path;
 };
 
 } // namespace
@@ -90,7 +57,7 @@ void RestartFile::write(const std::filesystem::path &path, const RestartData &d,
   try {
     common::AtomicFile file(path.string());
     Writer w(file.stream());
-    file.stream().write(magic, 8);
+    w.tag(magic);
     w.value(model.hash);
     for (std::int64_t n : {model.nodes, model.dofs, model.elements})
       w.value(n);
@@ -114,7 +81,7 @@ void RestartFile::write(const std::filesystem::path &path, const RestartData &d,
       w.text(name);
       w.value(bytes);
     }
-    file.stream().write(trailer, 8);
+    w.tag(trailer);
     file.commit();
   } catch (const common::IoError &e) {
     throw SolidError(e.what());
@@ -128,11 +95,17 @@ RestartData RestartFile::read(const std::filesystem::path &path, const ModelFing
     throw SolidError("cannot read the restart file '" + path.string() +
                      "': check the path (couplet-solid writes <job>.restart next to the deck when a step has "
                      "*RESTART, WRITE)");
+  try {
+    return read(in, path, model);
+  } catch (const common::IoError &e) {
+    throw SolidError(e.what());
+  }
+}
+
+RestartData RestartFile::read(std::istream &in, const std::filesystem::path &path, const ModelFingerprint &model)
+{
   Reader r(in, path.string());
-  char head[8];
-  in.read(head, 8);
-  if (!in || std::memcmp(head, magic, 8) != 0)
-    r.fail("it does not start with " + std::string(magic));
+  r.expectMagic(magic);
   ModelFingerprint written;
   written.hash = r.value<std::uint64_t>();
   written.nodes = r.value<std::int64_t>();
@@ -173,12 +146,7 @@ RestartData RestartFile::read(const std::filesystem::path &path, const ModelFing
     const auto bytes = r.value<std::uint64_t>();
     d.outputs.emplace_back(std::move(name), bytes);
   }
-  char tail[8];
-  in.read(tail, 8);
-  if (!in || std::memcmp(tail, trailer, 8) != 0)
-    r.fail("it does not end with " + std::string(trailer) + " (cut short?)");
-  if (in.peek() != std::char_traits<char>::eof())
-    r.fail("bytes after " + std::string(trailer));
+  r.expectTrailer(trailer);
   return d;
 }
 

@@ -4,6 +4,7 @@
 #include "restart/RestartData.hpp"
 
 #include <filesystem>
+#include <istream>
 
 namespace couplet::solid::restart {
 
@@ -30,6 +31,9 @@ public:
   ///         this version, is cut short, or belongs to another model (counts or hash),
   ///         with what to do about it.
   static RestartData read(const std::filesystem::path &path, const ModelFingerprint &model);
+
+private:
+  static RestartData read(std::istream &in, const std::filesystem::path &path, const ModelFingerprint &model);
 };
 
 } // namespace couplet::solid::restart
