@@ -26,6 +26,9 @@ COUPLET_API void couplet_destroy(couplet_participant *participant);
 COUPLET_API const char *couplet_last_error(void);
 COUPLET_API const char *couplet_version(void);
 
+/* Couplet extension: continue a restarted run at `time` (Participant::setStartTime), before
+   couplet_initialize(). */
+COUPLET_API int couplet_set_start_time(couplet_participant *participant, double time);
 COUPLET_API int couplet_initialize(couplet_participant *participant);
 COUPLET_API int couplet_advance(couplet_participant *participant, double computed_time_step_size);
 COUPLET_API int couplet_finalize(couplet_participant *participant);

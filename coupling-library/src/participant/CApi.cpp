@@ -41,6 +41,9 @@ void couplet_destroy(couplet_participant *p) { delete p; }
 const char *couplet_last_error(void) { return lastError.c_str(); }
 const char *couplet_version(void) { return couplet::versionInformation(); }
 
+int couplet_set_start_time(couplet_participant *p, double time) {
+  return call([&] { p->participant.setStartTime(time); return 0; });
+}
 int couplet_initialize(couplet_participant *p) { return call([&] { p->participant.initialize(); return 0; }); }
 int couplet_advance(couplet_participant *p, double dt) { return call([&] { p->participant.advance(dt); return 0; }); }
 int couplet_finalize(couplet_participant *p) { return call([&] { p->participant.finalize(); return 0; }); }

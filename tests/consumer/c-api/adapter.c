@@ -25,7 +25,12 @@ int main(int argc, char **argv) {
   const int dim = couplet_get_mesh_dimensions(p, "SolverOne-Mesh");
   const int wrong = couplet_get_mesh_dimensions(p, "SolverOne-Mesch");
   printf("dimensions %d; wrong mesh name gives %d: %s\n", dim, wrong, couplet_last_error());
+  /* The restart extension: a negative start time is refused with a message, a valid one taken. */
+  const int negative = couplet_set_start_time(p, -1.0);
+  const int restart = strstr(couplet_last_error(), "restart time") != NULL;
+  const int valid = couplet_set_start_time(p, 0.5);
+  printf("set_start_time(-1) gives %d, set_start_time(0.5) gives %d\n", negative, valid);
   couplet_destroy(p);
   printf("couplet %s C API ok\n", couplet_version());
-  return (dim == 3 && wrong == -1) ? 0 : 1;
+  return (dim == 3 && wrong == -1 && negative == -1 && restart && valid == 0) ? 0 : 1;
 }
