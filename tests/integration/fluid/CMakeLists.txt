@@ -42,6 +42,8 @@ set_tests_properties(integration.fluid-restart PROPERTIES ENVIRONMENT
 add_test(NAME integration.fluid-bad-key
          COMMAND ${run} --expect-error "bad-key.yml:6: unknown key 'outer-corectors' in 'pimple'; did you mean 'outer-correctors'"
                  ${fluid} ${CMAKE_CURRENT_SOURCE_DIR} bad-key.yml ${work}/bad-key)
+# The timeout leaves room for the sanitizer build (about 10x slower than Release, more on a
+# loaded machine: fluid-cfd2-coarse, 14 s in Release, took over 300 s there).
 set_tests_properties(integration.fluid-cavity integration.fluid-cfd2-coarse integration.fluid-moving-channel
                      integration.fluid-cfd3-coarse-vs-pimplefoam integration.fluid-restart
-                     integration.fluid-bad-key PROPERTIES LABELS integration TIMEOUT 300)
+                     integration.fluid-bad-key PROPERTIES LABELS integration TIMEOUT 900)
