@@ -44,7 +44,7 @@
 
   <coupling-scheme:parallel-implicit>
     <participants first="Fluid" second="Solid" />
-    <max-time value="10.0" />
+    <max-time value="7.0" />
     <time-window-size value="0.0005" />
     <max-iterations value="50" />
     <exchange data="Force" mesh="Solid-Mesh" from="Fluid" to="Solid" />
