@@ -15,6 +15,9 @@ Methods (the coupling config's <acceleration:...> replaced, everything else as i
              10 windows reused
   IQN-IMVJ   the same data, preconditioner and filter, no windows reused (the multi-vector
              Jacobian carries the history)
+A method name with "+ex1" or "+ex2" appended (e.g. IQN-ILS+ex1) adds <extrapolation-order
+value="1"/> or "2" (a Couplet extension): the first guess of each window extrapolated from the
+last windows' values instead of repeating the last window's.
 The convergence measures are made strict, so a method that fails to converge a window
 within max-iterations (50), or diverges (a solver error), ends its run and is reported as
 failed, with the window it reached. The configs are written as
@@ -46,13 +49,25 @@ LEVELS = {"coarse": ("couplet-config.xml", "fluid-coarse.yml", "flap-coarse.inp"
           "medium": ("couplet-config-medium.xml", "fluid-medium.yml", "flap-medium.inp")}
 
 
+def split_method(method):
+    """'IQN-ILS+ex1' -> ('IQN-ILS', 1); 'aitken' -> ('aitken', 0)."""
+    m = re.fullmatch(r"(.+?)(?:\+ex([12]))?", method)
+    return m.group(1), int(m.group(2) or 0)
+
+
 def variant(base, method, max_time):
     text = open(os.path.join(HERE, base)).read()
     block = re.search(r"<acceleration:[\w-]+>.*?</acceleration:[\w-]+>", text, re.S)
     if not block:
         raise SystemExit(f"{base}: no <acceleration:...> block to replace")
-    if METHODS[method]:
-        text = text[:block.start()] + METHODS[method] + text[block.end():]
+    accel, order = split_method(method)
+    if "<extrapolation-order" in text:
+        raise SystemExit(f"{base} has an <extrapolation-order>; the methods' +exN sets it")
+    if METHODS[accel]:
+        text = text[:block.start()] + METHODS[accel] + text[block.end():]
+        block = re.search(r"<acceleration:[\w-]+>.*?</acceleration:[\w-]+>", text, re.S)
+    if order:
+        text = text[:block.start()] + f'<extrapolation-order value="{order}" />\n    ' + text[block.start():]
     # Strict measures: a window that does not converge within max-iterations ends the run,
     # so a method that cannot keep up is reported as failing instead of crawling on.
     text = re.sub(r'(<relative-convergence-measure )', r'\g<1>strict="true" ', text)
@@ -99,19 +114,19 @@ def main():
     ap.add_argument("--build", help="build directory (default <repo>/build)")
     args = ap.parse_args()
     methods = [m.strip() for m in args.methods.split(",") if m.strip()]
-    unknown = [m for m in methods if m not in METHODS]
+    unknown = [m for m in methods if split_method(m)[0] not in METHODS]
     if unknown:
         ap.error(f"unknown method(s) {', '.join(unknown)}; choose from {', '.join(METHODS)}")
     results = {m: run_method(m, args.level, args.windows, args.build) for m in methods}
     lines = [f"Turek-Hron FSI3 ({args.level}), windows 1-{args.windows} from the start, parallel-implicit, "
              "relative convergence 1e-3 on force and displacement",
-             f"{'method':10s} {'windows':>8s} {'mean it.':>9s} {'max it.':>8s} {'not conv.':>10s} {'wall s':>9s}"]
+             f"{'method':12s} {'windows':>8s} {'mean it.':>9s} {'max it.':>8s} {'not conv.':>10s} {'wall s':>9s}"]
     for m, s in results.items():
         if s["ok"]:
-            lines.append(f"{m:10s} {s['windows']:8d} {s['mean']:9.2f} {s['max']:8.0f} {s['unconverged']:10d} "
+            lines.append(f"{m:12s} {s['windows']:8d} {s['mean']:9.2f} {s['max']:8.0f} {s['unconverged']:10d} "
                          f"{s['wall']:9.1f}")
         else:
-            lines.append(f"{m:10s} failed after {s['reached']} windows (not converged within max-iterations, "
+            lines.append(f"{m:12s} failed after {s['reached']} windows (not converged within max-iterations, "
                          f"or diverged), {s['wall']:.1f} s")
     print("\n" + "\n".join(lines))
     with open(os.path.join(HERE, "acceleration-summary.txt"), "w") as f:

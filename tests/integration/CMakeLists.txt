@@ -9,9 +9,9 @@ set(measures "<max-iterations value=\"100\" />
 set(strictMeasures "<max-iterations value=\"3\" />
     <relative-convergence-measure data=\"Data-Two\" mesh=\"SolverOne-Mesh\" limit=\"1e-14\" strict=\"true\" />")
 
-# couplet_dummy_config(NAME SCHEME ACCEL [WINDOW_METHOD] [STRICT] [TIMEOUT s] [WINDOWS n])
+# couplet_dummy_config(NAME SCHEME ACCEL [WINDOW_METHOD] [STRICT] [TIMEOUT s] [WINDOWS n] [EXTRAPOLATION order])
 function(couplet_dummy_config name scheme accel)
-  cmake_parse_arguments(ARG "FIRST_PARTICIPANT;STRICT;INIT_ONE;INIT_TWO;OUTPUT" "TIMEOUT;WINDOWS" "" ${ARGN})
+  cmake_parse_arguments(ARG "FIRST_PARTICIPANT;STRICT;INIT_ONE;INIT_TWO;OUTPUT" "TIMEOUT;WINDOWS;EXTRAPOLATION" "" ${ARGN})
   set(OUTPUT "")
   if(ARG_OUTPUT)
     set(OUTPUT "<watch-point name=\"Tip\" mesh=\"SolverTwo-Mesh\" coordinate=\"9.0;0.0;0.0\" />
@@ -44,6 +44,9 @@ function(couplet_dummy_config name scheme accel)
     set(IMPLICIT "${measures}")
     if(ARG_STRICT)
       set(IMPLICIT "${strictMeasures}")
+    endif()
+    if(ARG_EXTRAPOLATION)
+      set(IMPLICIT "${IMPLICIT}\n    <extrapolation-order value=\"${ARG_EXTRAPOLATION}\" />")
     endif()
   endif()
   set(accData "<data name=\"Data-Two\" mesh=\"SolverOne-Mesh\" />")
@@ -98,6 +101,28 @@ foreach(scheme serial-implicit parallel-implicit)
     couplet_dummy_test(${scheme}-${accel}-stiff ${scheme}-${accel} pass --check implicit --stiff)
   endforeach()
   couplet_dummy_test(${scheme}-IQN-ILS-substeps ${scheme}-IQN-ILS pass --check implicit --substeps 3)
+endforeach()
+
+# The first guess of each window extrapolated from the last windows (<extrapolation-order>,
+# a Couplet extension): the known solution still, with and without sub-steps.
+foreach(scheme serial-implicit parallel-implicit)
+  foreach(accel none IQN-ILS)
+    foreach(order 1 2)
+      couplet_dummy_config(${scheme}-${accel}-extrapolation${order} ${scheme} ${accel} EXTRAPOLATION ${order} WINDOWS 20)
+      couplet_dummy_test(${scheme}-${accel}-extrapolation${order} ${scheme}-${accel}-extrapolation${order} pass
+                         --check implicit --vertices 20)
+    endforeach()
+  endforeach()
+  # Plain fixed-point iteration: a first guess closer to the solution needs fewer iterations.
+  # (Quasi-Newton solves the dummies' linear problem nearly exactly in every window either
+  # way, so this toy says nothing about its iteration counts; FSI3 measures those.)
+  add_test(NAME integration.${scheme}-extrapolation-saves-iterations
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/scenarios.sh extrapolation ${dummy}
+                   ${CMAKE_CURRENT_BINARY_DIR}/configs/${scheme}-none-extrapolation1.xml
+                   ${CMAKE_CURRENT_BINARY_DIR}/work/${scheme}-extrapolation-saves-iterations)
+  set_tests_properties(integration.${scheme}-extrapolation-saves-iterations PROPERTIES LABELS integration TIMEOUT 120)
+  couplet_dummy_test(${scheme}-IQN-ILS-extrapolation-substeps ${scheme}-IQN-ILS-extrapolation2 pass
+                     --check implicit --substeps 3)
 endforeach()
 
 # Initial data (exchange initialize="true"): the reader sees the writer's t = 0 values.

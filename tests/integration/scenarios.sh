@@ -7,6 +7,8 @@
 #   stale:  a rendezvous file left by a dead earlier run must not block a new run.
 #   nonconverged: max-iterations without convergence is reported, not fatal.
 #   outputs: watch-point log and VTU export files are written and well-formed.
+#   extrapolation: CONFIG has <extrapolation-order>; with it, the known solution takes fewer
+#            iterations than with the line removed.
 #   restart: a run restarted at t = 0.5 (setStartTime) converges to the known solution,
 #            continues the earlier run's logs, and refuses mismatched start times.
 set -uo pipefail
@@ -149,6 +151,23 @@ PY
     [ $rc_one -ne 0 ] && [ $rc_one -ne 124 ] || fail "a restart between window ends must fail (exit $rc_one)"
     grep -q "restarts at t = 0.55, which is not the end of a time window of 0.1 s" SolverOne.log \
       || fail "no clear message on a restart time between window ends"
+    ;;
+  extrapolation)
+    grep -q "<extrapolation-order" couplet-config.xml || fail "$config has no <extrapolation-order>"
+    total() {  # total CONFIG: runs both dummies, prints SolverTwo's total iterations
+      timeout 30 "$dummy" "$1" SolverOne --check implicit --vertices 20 > SolverOne.log 2>&1 &
+      local one=$!
+      timeout 30 "$dummy" "$1" SolverTwo --check implicit --vertices 20 > SolverTwo.log 2>&1; local rc_two=$?
+      wait $one; local rc_one=$?
+      [ $rc_one -eq 0 ] && [ $rc_two -eq 0 ] || fail "$1: both must finish (exit $rc_one, $rc_two)"
+      grep -q "check passed" SolverOne.log && grep -q "check passed" SolverTwo.log || fail "$1: wrong values"
+      awk 'END { print $2 }' couplet-SolverTwo-iterations.log
+    }
+    grep -v "<extrapolation-order" couplet-config.xml > plain.xml
+    plain=$(total plain.xml) || exit 1
+    extrapolated=$(total couplet-config.xml) || exit 1
+    echo "total iterations: $plain without extrapolation, $extrapolated with"
+    [ "$extrapolated" -lt "$plain" ] || fail "extrapolation must save iterations ($extrapolated vs $plain)"
     ;;
   *) echo "unknown scenario $scenario"; exit 2 ;;
 esac

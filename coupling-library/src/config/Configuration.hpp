@@ -203,6 +203,8 @@ struct CouplingSchemeConfig {
   std::vector<ExchangeConfig> exchanges;
   int minIterations = 1;
   int maxIterations = 100;
+  int extrapolationOrder = 0;  ///< <extrapolation-order value=".."/> (Couplet extension)
+  SourceLocation extrapolationWhere;
   std::vector<ConvergenceMeasureConfig> measures;
   std::optional<AccelerationConfig> acceleration;
   bool isImplicit() const {

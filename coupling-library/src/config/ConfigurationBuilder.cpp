@@ -210,6 +210,9 @@ CouplingSchemeConfig ConfigurationBuilder::buildCouplingScheme(const XmlElement 
       scheme.minIterations = integer(e, "value");
     } else if (e.name == "max-iterations") {
       scheme.maxIterations = integer(e, "value");
+    } else if (e.name == "extrapolation-order") {
+      scheme.extrapolationOrder = integer(e, "value");
+      scheme.extrapolationWhere = where(e);
     } else if (e.name.size() > 20 && e.name.compare(e.name.size() - 20, 20, "-convergence-measure") == 0) {
       ConvergenceMeasureConfig measure;
       measure.kind = e.name == "absolute-convergence-measure"            ? MeasureKind::Absolute

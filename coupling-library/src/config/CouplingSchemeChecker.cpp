@@ -152,6 +152,11 @@ void CouplingSchemeChecker::checkIterations(const CouplingSchemeConfig &scheme) 
                            ") is larger than max-iterations (" + std::to_string(scheme.maxIterations) + ")",
                        "write <max-iterations value=\"" + std::to_string(scheme.minIterations) + "\"/> or lower "
                        "min-iterations");
+  if (scheme.extrapolationOrder > 0 && scheme.timeWindowMethod == TimeWindowMethod::FirstParticipant)
+    _diagnostics.error(scheme.extrapolationWhere.line > 0 ? scheme.extrapolationWhere.line : line,
+                       schemeTag(scheme) + ": <extrapolation-order> needs windows of a fixed size, but the first "
+                       "participant sets them (method 'first-participant')",
+                       "remove <extrapolation-order>, or write <time-window-size value=\"0.01\"/>");
 }
 
 void CouplingSchemeChecker::checkExchange(const CouplingSchemeConfig &scheme, const ExchangeConfig &exchange) {

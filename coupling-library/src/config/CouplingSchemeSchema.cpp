@@ -51,7 +51,18 @@ void addImplicitTags(TagSpec &scheme) {
                         {AttributeSpec::real("abs-limit").greaterThan(0).example("1e-6").doc("Absolute limit (> 0)."),
                          relativeLimit("rel-limit").doc("Relative limit in (0, 1].")}));
   for (auto &acceleration : ConfigurationSchema::accelerationTags()) scheme.child(std::move(acceleration));
-  scheme.rejectChild("extrapolation-order", "was removed in preCICE v3", "remove it");
+  scheme.child(valueTag(
+      "extrapolation-order",
+      AttributeSpec::integer("value").atLeast(0).atMost(2).example("1").doc(
+          "0: the last window's values; 1: linear, 2 x_n - x_{n-1}; 2: quadratic, "
+          "3 x_n - 3 x_{n-1} + x_{n-2}."),
+      "**Couplet extension** (preCICE v2 had it, v3 removed it). The first guess of every time window's data "
+      "is extrapolated from the converged values of the last windows instead of repeating the last window's. "
+      "A better first guess saves iterations when the data change smoothly from window to window; the "
+      "quadratic guess is more accurate but amplifies the convergence noise of the last windows more. The first "
+      "windows after the start or a restart use the order their history allows. Needs a fixed "
+      "time-window-size.",
+      0));
 }
 
 void rejectImplicitTags(TagSpec &scheme, bool serial) {
@@ -60,7 +71,7 @@ void rejectImplicitTags(TagSpec &scheme, bool serial) {
                           (serial ? "serial" : "parallel") + "-implicit>";
   for (const char *name : {"min-iterations", "max-iterations", "absolute-convergence-measure",
                            "relative-convergence-measure", "residual-relative-convergence-measure",
-                           "absolute-or-relative-convergence-measure", "acceleration:*"})
+                           "absolute-or-relative-convergence-measure", "extrapolation-order", "acceleration:*"})
     scheme.rejectChild(name, reason, fix);
 }
 

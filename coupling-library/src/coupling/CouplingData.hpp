@@ -35,6 +35,8 @@ public:
   /// Window-end values of the previous iteration (or of the previous window).
   const Eigen::VectorXd &previousIteration() const { return _previousIteration; }
   void storeIteration() { _previousIteration = _waveform->last(); }
+  /// The first guess of a window, as the reference of its first iteration.
+  void setPreviousIteration(const Eigen::VectorXd &values) { _previousIteration = values; }
 
 private:
   std::string _data;

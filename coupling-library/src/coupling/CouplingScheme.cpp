@@ -105,6 +105,7 @@ void CouplingScheme::initialize() {
     if (_firstWindow > 1) _totalIterations = _logs->totalIterationsBefore() + 1;
   }
   exchangeInitialData();
+  setUpExtrapolation();
   if (!_settings.isFirst) storeIterations();
   // The serial second receives the first's data of window 1 now; its measures compare
   // them with the initial values stored above.
@@ -401,7 +402,32 @@ void CouplingScheme::moveToNextWindow() {
   _iteration = 1;
   ++_totalIterations;
   checkEnd();
+  if (_ongoing) extrapolateNextWindow();
   _writeCheckpoint = _settings.implicit && _ongoing;
+}
+
+void CouplingScheme::setUpExtrapolation() {
+  if (!_settings.implicit || _settings.extrapolationOrder == 0) return;
+  // The first participant starts a window on the data it received at the end of the last;
+  // so does the parallel second, which also knows what the first starts on (its own sent
+  // data) and needs that as the previous iteration of its measures and acceleration.
+  std::vector<CouplingData *> inputs = _settings.isFirst ? _receive : _send;
+  if (!_settings.isFirst && !_settings.serial) inputs.insert(inputs.end(), _receive.begin(), _receive.end());
+  for (auto *d : inputs) _extrapolated.emplace_back(d, WindowExtrapolation(_settings.extrapolationOrder));
+}
+
+void CouplingScheme::extrapolateNextWindow() {
+  // Called once the window has moved on: the waveforms hold the converged window-end
+  // values only. Values at the start of the run (or of a restart) are not recorded: they
+  // may be zeros that no participant wrote.
+  for (auto &[data, extrapolation] : _extrapolated) {
+    extrapolation.record(data->waveform().last());
+    if (extrapolation.usableOrder() < 1) continue;
+    Eigen::VectorXd guess = extrapolation.predict();
+    if (!_settings.isFirst) data->setPreviousIteration(guess);
+    if (std::find(_receive.begin(), _receive.end(), data) != _receive.end())
+      data->waveform().setSample(windowEnd(), std::move(guess));
+  }
 }
 
 void CouplingScheme::storeIterations() {

@@ -15,10 +15,12 @@
 #include "coupling/CouplingData.hpp"
 #include "coupling/IterationLogs.hpp"
 #include "coupling/SchemeSettings.hpp"
+#include "coupling/WindowExtrapolation.hpp"
 #include "util/Logger.hpp"
 #include "util/Stopwatch.hpp"
 
 #include <functional>
+#include <utility>
 #include <memory>
 #include <vector>
 
@@ -86,6 +88,8 @@ private:
   bool measureAndAccelerate();
   void accelerate();
   void moveToNextWindow();
+  void setUpExtrapolation();
+  void extrapolateNextWindow();
   void repeatWindow();
   void checkEnd();
   double windowEnd() const { return _windowStart + _windowSize; }
@@ -100,6 +104,9 @@ private:
   std::vector<std::unique_ptr<ConvergenceMeasure>> _measures;
   std::unique_ptr<acceleration::Acceleration> _acceleration;
   std::vector<CouplingData *> _accelerated;
+  /// The data this participant reads in a window's first iteration before the peer sends
+  /// anything new, each with its extrapolation (<extrapolation-order/>; empty: none).
+  std::vector<std::pair<CouplingData *, WindowExtrapolation>> _extrapolated;
   Eigen::VectorXd _accX;       ///< acceleration input of this iteration (work vector)
   Eigen::VectorXd _accValues;  ///< H(x) in, next input out (work vector)
   std::unique_ptr<IterationLogs> _logs;

@@ -18,6 +18,9 @@ struct SchemeSettings {
   std::optional<int> maxWindows;
   int minIterations = 1;
   int maxIterations = 100;
+  /// The first guess of each window's data: 0 the last window's values, 1 linear, 2
+  /// quadratic extrapolation of the last windows' (WindowExtrapolation; implicit only).
+  int extrapolationOrder = 0;
   std::string logDirectory = ".";          ///< where couplet-<participant>-*.log are written
   /// A run restarted at this time (the end of an earlier window): the coupling starts
   /// there, in the window that follows, and the logs continue the earlier run's.

@@ -310,6 +310,7 @@ void ParticipantImpl::buildScheme() {
   s.maxWindows = sc.maxTimeWindows;
   s.minIterations = sc.minIterations;
   s.maxIterations = sc.maxIterations;
+  s.extrapolationOrder = sc.extrapolationOrder;
   s.startTime = _startTime;
   _scheme = std::make_unique<coupling::CouplingScheme>(s, *_channel);
   auto findData = [&](const std::string &data, const std::string &mesh) -> coupling::CouplingData * {

@@ -90,3 +90,17 @@ TEST(ConfigCouplingSchemeError, SecondSchemeForTheSamePair) {
   xml.insert(end, xml.substr(begin, end - begin));
   expectContains(errorOf(xml), {"a second coupling scheme couples 'Fluid' and 'Solid'"});
 }
+
+TEST(ConfigCouplingSchemeError, ExtrapolationOrderIsZeroToTwoWithFixedWindows) {
+  const std::string tag = "<max-iterations value=\"50\" />";
+  for (const char *order : {"0", "1", "2"})
+    EXPECT_EQ(errorOf(replaced(exampleXml(), tag, tag + "<extrapolation-order value=\"" + order + "\" />")), "") << order;
+  expectContains(errorOf(replaced(exampleXml(), tag, tag + "<extrapolation-order value=\"3\" />")),
+                 {"value=\"3\" is out of range"});
+  std::string first = replaced(exampleXml(), "<time-window-size value=\"0.001\" />",
+                               "<time-window-size method=\"first-participant\" />");
+  first = replaced(first, tag, tag + "\n<extrapolation-order value=\"1\" />");
+  expectContains(errorOf(first), {"case.xml:" + std::to_string(lineOf(first, "<extrapolation-order")) + ":",
+                                  "<extrapolation-order> needs windows of a fixed size",
+                                  "<time-window-size value=\"0.01\"/>"});
+}

@@ -81,10 +81,12 @@ TEST(ConfigSyntaxError, ExplicitSchemesRejectIterationTags) {
   std::string xml = exampleXml();
   xml = replaced(xml, "<coupling-scheme:serial-implicit>", "<coupling-scheme:serial-explicit>");
   xml = replaced(xml, "</coupling-scheme:serial-implicit>", "</coupling-scheme:serial-explicit>");
+  xml = replaced(xml, "<max-iterations value=\"50\" />", "<max-iterations value=\"50\" /><extrapolation-order value=\"1\" />");
   const std::string message = errorOf(xml);
   expectContains(message, {at(xml, "<max-iterations"), "<max-iterations> is only allowed in implicit coupling schemes",
                            "<relative-convergence-measure> is only allowed in implicit",
-                           "<acceleration:IQN-ILS> is only allowed in implicit", "serial-implicit"});
+                           "<acceleration:IQN-ILS> is only allowed in implicit",
+                           "<extrapolation-order> is only allowed in implicit", "serial-implicit"});
 }
 
 TEST(ConfigSyntaxError, ParallelSchemesRejectTheTimeWindowMethod) {

@@ -1,1 +1,1 @@
-couplet_add_unit_test(NAME test-coupling SOURCES ConvergenceMeasureTest.cpp)
+couplet_add_unit_test(NAME test-coupling SOURCES ConvergenceMeasureTest.cpp WindowExtrapolationTest.cpp)

@@ -12,19 +12,14 @@ struct Fixture {
   couplet::time::Waveform waveform{1, 2};
   CouplingData data{"Force", "Fluid-Mesh", 1, waveform, true, false};
 };
-Eigen::VectorXd vec(double a, double b) {
-  Eigen::VectorXd v(2);
-  v << a, b;
-  return v;
-}
 } // namespace
 
 TEST(CouplingConvergenceMeasure, AbsoluteComparesTheResidualNorm) {
   Fixture f;
   ConvergenceMeasure m(Kind::Absolute, f.data, 0.1, 0, 0, false, false);
-  m.measure(vec(0, 0), vec(0.06, 0.08));  // |r| = 0.1: not below the limit
+  m.measure(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.06, 0.08));  // |r| = 0.1: not below the limit
   EXPECT_FALSE(m.converged());
-  m.measure(vec(0, 0), vec(0.03, 0.04));  // |r| = 0.05
+  m.measure(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.03, 0.04));  // |r| = 0.05
   EXPECT_TRUE(m.converged());
   EXPECT_DOUBLE_EQ(m.logValue(), 0.05);
   EXPECT_EQ(m.logHeader(), "ResAbs(Fluid-Mesh:Force)");
@@ -33,10 +28,10 @@ TEST(CouplingConvergenceMeasure, AbsoluteComparesTheResidualNorm) {
 TEST(CouplingConvergenceMeasure, RelativeDividesByTheNewValues) {
   Fixture f;
   ConvergenceMeasure m(Kind::Relative, f.data, 1e-2, 0, 0, false, false);
-  m.measure(vec(3, 4), vec(3.03, 4.04));  // |r|/|new| = 0.05/5.05
+  m.measure(Eigen::Vector2d(3, 4), Eigen::Vector2d(3.03, 4.04));  // |r|/|new| = 0.05/5.05
   EXPECT_NEAR(m.logValue(), 0.05 / 5.05, 1e-12);
   EXPECT_TRUE(m.converged());
-  m.measure(vec(3, 4), vec(3.3, 4.4));
+  m.measure(Eigen::Vector2d(3, 4), Eigen::Vector2d(3.3, 4.4));
   EXPECT_FALSE(m.converged());
   EXPECT_EQ(m.logHeader(), "ResRel(Fluid-Mesh:Force)");
 }
@@ -44,22 +39,22 @@ TEST(CouplingConvergenceMeasure, RelativeDividesByTheNewValues) {
 TEST(CouplingConvergenceMeasure, ResidualRelativeUsesTheFirstResidualOfTheWindow) {
   Fixture f;
   ConvergenceMeasure m(Kind::ResidualRelative, f.data, 0.1, 0, 0, false, false);
-  m.measure(vec(0, 0), vec(1, 0));  // reference residual 1
+  m.measure(Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0));  // reference residual 1
   EXPECT_FALSE(m.converged());
-  m.measure(vec(1, 0), vec(1.05, 0));
+  m.measure(Eigen::Vector2d(1, 0), Eigen::Vector2d(1.05, 0));
   EXPECT_TRUE(m.converged());
   m.newWindow();
-  m.measure(vec(0, 0), vec(0.05, 0));  // new reference: not converged against itself
+  m.measure(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.05, 0));  // new reference: not converged against itself
   EXPECT_FALSE(m.converged());
 }
 
 TEST(CouplingConvergenceMeasure, AbsoluteOrRelativeAcceptsEither) {
   Fixture f;
   ConvergenceMeasure m(Kind::AbsoluteOrRelative, f.data, 0, 1e-3, 1e-2, false, false);
-  m.measure(vec(100, 0), vec(100.5, 0));  // abs 0.5 fails, rel 0.005 passes
+  m.measure(Eigen::Vector2d(100, 0), Eigen::Vector2d(100.5, 0));  // abs 0.5 fails, rel 0.005 passes
   EXPECT_TRUE(m.converged());
-  m.measure(vec(0, 0), vec(0.0005, 0));  // rel 1 fails, abs 5e-4 passes
+  m.measure(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.0005, 0));  // rel 1 fails, abs 5e-4 passes
   EXPECT_TRUE(m.converged());
-  m.measure(vec(0, 0), vec(0.5, 0));
+  m.measure(Eigen::Vector2d(0, 0), Eigen::Vector2d(0.5, 0));
   EXPECT_FALSE(m.converged());
 }

@@ -7,18 +7,10 @@
 
 using couplet::time::Waveform;
 
-namespace {
-Eigen::VectorXd vec(double a, double b) {
-  Eigen::VectorXd v(2);
-  v << a, b;
-  return v;
-}
-} // namespace
-
 TEST(TimeWaveform, LinearInterpolatesBetweenSamplesAndIsConstantOutside) {
   Waveform w(1, 2);
-  w.setSample(0.0, vec(0.0, 10.0));
-  w.setSample(1.0, vec(2.0, 30.0));
+  w.setSample(0.0, Eigen::Vector2d(0.0, 10.0));
+  w.setSample(1.0, Eigen::Vector2d(2.0, 30.0));
   EXPECT_DOUBLE_EQ(w.sample(0.25)[0], 0.5);
   EXPECT_DOUBLE_EQ(w.sample(0.25)[1], 15.0);
   EXPECT_DOUBLE_EQ(w.sample(-1.0)[0], 0.0);
@@ -27,9 +19,9 @@ TEST(TimeWaveform, LinearInterpolatesBetweenSamplesAndIsConstantOutside) {
 
 TEST(TimeWaveform, DegreeZeroTakesTheValueOfTheStepThatContainsTheTime) {
   Waveform w(0, 2);
-  w.setSample(0.0, vec(0.0, 0.0));
-  w.setSample(0.5, vec(1.0, 1.0));
-  w.setSample(1.0, vec(2.0, 2.0));
+  w.setSample(0.0, Eigen::Vector2d(0.0, 0.0));
+  w.setSample(0.5, Eigen::Vector2d(1.0, 1.0));
+  w.setSample(1.0, Eigen::Vector2d(2.0, 2.0));
   EXPECT_DOUBLE_EQ(w.sample(0.3)[0], 1.0);
   EXPECT_DOUBLE_EQ(w.sample(0.5)[0], 1.0);
   EXPECT_DOUBLE_EQ(w.sample(0.7)[0], 2.0);
@@ -60,13 +52,13 @@ TEST(TimeWaveform, SampleEntriesMatchesFullSampling) {
 
 TEST(TimeWaveform, TrimAndKeepLastOnlyPrepareRepeatedAndNextWindows) {
   Waveform w(1, 2);
-  w.setSample(0.0, vec(0.0, 0.0));
-  w.setSample(0.5, vec(1.0, 1.0));
-  w.setSample(1.0, vec(2.0, 2.0));
+  w.setSample(0.0, Eigen::Vector2d(0.0, 0.0));
+  w.setSample(0.5, Eigen::Vector2d(1.0, 1.0));
+  w.setSample(1.0, Eigen::Vector2d(2.0, 2.0));
   w.trimAfter(0.5);
   ASSERT_EQ(w.samples().size(), 2u);
   EXPECT_DOUBLE_EQ(w.last()[0], 1.0);
-  w.setSample(0.5 + 1e-15, vec(5.0, 5.0));  // the same time within tolerance replaces
+  w.setSample(0.5 + 1e-15, Eigen::Vector2d(5.0, 5.0));  // the same time within tolerance replaces
   ASSERT_EQ(w.samples().size(), 2u);
   EXPECT_DOUBLE_EQ(w.last()[0], 5.0);
   w.keepLastOnly();
