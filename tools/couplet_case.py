@@ -13,7 +13,8 @@ A case's run script declares the participants and a report, then calls main():
     case.report = report
     sys.exit(case.main())
 
-`./run [--quick] [--build DIR] [--verbose] [--keep] [--timeout S]` finds the executables
+`./run [--quick] [--build DIR] [--verbose] [--keep] [--timeout S] [--max-time T] [--restart]
+[--flow-first T]` finds the executables
 under the build directory, removes the previous run's coupling logs and rendezvous files,
 starts every participant in its own process group (console output to <cwd>/<Name>.log),
 shows the progress per time window, stops all if one fails, then calls the report and
@@ -59,11 +60,13 @@ def _hms(seconds):
 
 
 class _Participant:
-    def __init__(self, name, executable, args, cwd, quick_args, env):
+    def __init__(self, name, executable, args, cwd, quick_args, env, alone_args=None):
         self.name, self.executable, self.cwd, self.env = name, executable, cwd, env
         self.args, self.quick_args = list(args), None if quick_args is None else list(quick_args)
+        self.alone_args = None if alone_args is None else list(alone_args)
         self.log = os.path.join(cwd, name + ".log")
         self.command, self.process, self.thread, self.ended = None, None, None, None
+        self.append_log = False  # the log continues (the coupling after the flow alone)
 
 
 class _Tail:
@@ -233,15 +236,17 @@ class Case:
         self.participants = []
         self.report = None  #: function(run) called after all participants succeeded
 
-    def participant(self, name, executable, args=(), cwd=".", quick_args=None, env=None):
+    def participant(self, name, executable, args=(), cwd=".", quick_args=None, env=None, alone_args=None):
         """Adds a participant: `executable` (a name searched under the build directory, or a
         path with a '/', relative to the case folder) with `args`, started in `cwd` (relative to
         the case folder). quick_args: the arguments instead of args with --quick. env: extra
-        environment variables. CONFIG in the arguments stands for the coupling config."""
+        environment variables. CONFIG in the arguments stands for the coupling config.
+        alone_args: the arguments that run this participant alone, for --flow-first (the flow
+        computed with the others held, up to `--end-time T`, then restarted from there)."""
         if any(p.name == name for p in self.participants):
             raise CaseError(f"participant '{name}' declared twice")
         self.participants.append(_Participant(name, executable, args, os.path.normpath(os.path.join(self.dir, cwd)),
-                                              quick_args, env))
+                                              quick_args, env, alone_args))
 
     def _get(self, name):
         for p in self.participants:
@@ -265,6 +270,10 @@ class Case:
         parser.add_argument("--restart", action="store_true",
                             help="continue the last run from the participants' restart files (each gets --restart); "
                                  "logs and histories continue")
+        parser.add_argument("--flow-first", type=float, metavar="T",
+                            help="compute the flow alone up to T (the structure held), then couple from T: the flow "
+                                 "restarts from its restart file there, the others start at T from their initial "
+                                 "conditions (--start-time T)")
         parser.add_argument("build_dir", nargs="?", help=argparse.SUPPRESS)  # the old `run BUILD_DIR`
         args = parser.parse_args(argv)
         self.summary = [f"case {self.name} ({'quick' if args.quick else 'full'} run), "
@@ -336,6 +345,7 @@ class Case:
             info = read_coupling_config(config)
         except ValueError as e:
             raise CaseError(str(e)) from None
+        flow = self._flow_first(args, info) if args.flow_first is not None else None
         self._clean(info, args.restart)
         for p in self.participants:
             a = p.quick_args if args.quick and p.quick_args is not None else p.args
@@ -343,14 +353,17 @@ class Case:
             a = [os.path.relpath(config, p.cwd) if x is CONFIG else str(x) for x in a]
             if config != self.config and not uses_config:
                 a += ["--config", config]
-            if args.restart:
+            if args.restart or p is flow:
                 a += ["--restart"]
+            elif flow is not None:
+                a += ["--start-time", repr(args.flow_first)]
             p.command = [p.resolved] + a
         windows = f"{info['windows']} windows" if info["windows"] else "windows"
         print(f"case {self.name}: {info['scheme']} coupling of {', '.join(p.name for p in self.participants)}, "
               f"{windows}" + (f" of {info['window_size']:g} s" if info["window_size"] else "")
               + (f" up to t = {info['max_time']:g} s" if info["max_time"] else "")
-              + (" (--quick)" if args.quick else "") + (", restarted" if args.restart else ""))
+              + (" (--quick)" if args.quick else "") + (", restarted" if args.restart else "")
+              + (f", from t = {args.flow_first:g} s after the flow alone" if flow is not None else ""))
         self.summary[0] += f", {info['scheme']}, {windows}"
         for p in self.participants:
             print(f"  {p.name}: {' '.join(p.command)}  > {os.path.relpath(p.log, self.dir)}")
@@ -377,15 +390,71 @@ class Case:
             os.remove(config)
         return code
 
+    def _flow_first(self, args, info):
+        """--flow-first T: runs the participant declared with alone_args by itself up to T
+        (`--end-time T`, its restart file there) as part 1 of the run; returns it, to be
+        restarted from T while the others start at T."""
+        t = args.flow_first
+        if args.restart:
+            raise CaseError("--flow-first starts a run; --restart continues one: give one of them")
+        flows = [p for p in self.participants if p.alone_args is not None]
+        if len(flows) != 1:
+            raise CaseError("--flow-first needs one participant that can run alone (participant(..., alone_args=...)); "
+                            + ("this case declares none" if not flows else
+                               "this case declares " + ", ".join(p.name for p in flows)))
+        window = info["window_size"]
+        if not t > 0 or (info["max_time"] is not None and t >= info["max_time"] * (1 - 1e-9)):
+            raise CaseError(f"--flow-first {t:g}: give a time after 0 and before the coupling's end"
+                            + (f" (t = {info['max_time']:g} s)" if info["max_time"] is not None else ""))
+        if window and abs(t / window - round(t / window)) > 1e-6 * max(1.0, t / window):
+            raise CaseError(f"--flow-first {t:g} is not the end of a time window of {window:g} s; give a multiple of it")
+        flow = flows[0]
+        flow.command = [flow.resolved] + [str(x) for x in flow.alone_args] + ["--end-time", repr(t)]
+        print(f"case {self.name}: {flow.name} alone up to t = {t:g} s (the others held)")
+        print(f"  {flow.name}: {' '.join(flow.command)}  > {os.path.relpath(flow.log, self.dir)}", flush=True)
+        start = time.monotonic()
+        self._start(flow, args.verbose, threading.Lock())
+        last_shown, shown = "", 0.0
+        while not flow.ended:
+            now = time.monotonic()
+            if args.timeout and now - start > args.timeout:
+                self._stop()
+                raise CaseError(f"timeout: stopped {flow.name} alone after {args.timeout:g} s")
+            if not args.verbose and now - shown >= (1.0 if sys.stdout.isatty() else 30.0):
+                line = (_tail(flow.log, 1) or [""])[-1].strip()
+                if line and line != last_shown:
+                    print(("\r" if sys.stdout.isatty() else "") + f"  {flow.name} alone: {line[:150]}",
+                          end="" if sys.stdout.isatty() else "\n", flush=True)
+                    last_shown = line
+                shown = now
+            time.sleep(0.2)
+        if flow.thread:
+            flow.thread.join(timeout=5.0)
+        if sys.stdout.isatty() and not args.verbose:
+            print()
+        wall = time.monotonic() - start
+        if flow.process.returncode != 0:
+            for line in _tail(flow.log):
+                print(f"[{flow.name}] {line}")
+            raise CaseError(f"{flow.name} alone failed (exit code {flow.process.returncode}); see {flow.log}")
+        with open(os.path.join(self.dir, "run-parts.txt"), "w") as f:
+            f.write(f"part 1: {datetime.datetime.now():%Y-%m-%d %H:%M}, {flow.name} alone to t = {t:g} s, "
+                    f"wall {wall:.1f} s\n")
+        print(f"run: {flow.name} alone to t = {t:g} s in {_hms(wall)}; coupling from there", flush=True)
+        flow.append_log = True
+        flow.process, flow.thread, flow.ended = None, None, None  # started again for the coupling
+        return flow
+
     def _record_part(self, args, info, wall):
         """Appends this run's wall time to run-parts.txt (started afresh by a run that is not a
         restart); returns the wall time of all parts since the first, what the run cost."""
         path = os.path.join(self.dir, "run-parts.txt")
         parts = []
-        if args.restart and os.path.isfile(path):
+        continued = args.restart or args.flow_first is not None
+        if continued and os.path.isfile(path):
             with open(path) as f:
                 parts = [float(line.split()[-2]) for line in f if line.startswith("part ")]
-        with open(path, "a" if args.restart else "w") as f:
+        with open(path, "a" if continued else "w") as f:
             end = args.max_time if args.max_time is not None else info["max_time"]
             to = f"to t = {end:g} s, " if end is not None else ""
             f.write(f"part {len(parts) + 1}: {datetime.datetime.now():%Y-%m-%d %H:%M}, {to}wall {wall:.1f} s\n")
@@ -430,6 +499,7 @@ class Case:
 
     # ----------------------------------------------------------------- processes
     def _start(self, p, verbose, lock, restart=False):
+        restart = restart or p.append_log
         out = open(p.log, "ab" if restart else "wb")
         if restart:
             out.write(f"\n==== restarted {datetime.datetime.now():%Y-%m-%d %H:%M:%S}: {' '.join(p.command)}\n"

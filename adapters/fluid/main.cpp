@@ -6,6 +6,7 @@
 //                                                                   coupled (FluidAdapter)
 #include "FluidAdapter.hpp"
 #include "adapter/AdapterConfig.hpp"
+#include "adapter/AdapterError.hpp"
 #include "adapter/CommandLine.hpp"
 #include "adapter/CouplingLoop.hpp"
 
@@ -25,6 +26,10 @@ int main(int argc, char **argv)
   if (!coupled)
     return fluid::run::standalone(args);
   return fluid::run::runGuarded([&] {
+    if (coupled->startTime)
+      throw adapter::AdapterError("--start-time: couplet-fluid starts later than t = 0 from a restart file only; "
+                                  "compute the flow alone up to that time (couplet-fluid " + coupled->input +
+                                  " --end-time T) and couple from its restart file (--restart)");
     const adapter::AdapterConfig config = adapter::readAdapterConfig(coupled->adapterFile, coupled->couplingConfig);
     fluid::run::FluidRun run(coupled->input, std::cout, coupled->restart);
     adapter::FluidAdapter fluidAdapter(config, run);

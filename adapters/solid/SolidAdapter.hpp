@@ -31,6 +31,7 @@ public:
   double timeStep() const override;
   double time() const override;
   bool restarted() const override { return _job.restartTime().has_value(); }
+  bool startsLater() const override { return _job.startTime().has_value(); }
   void defineMeshes(Participant &participant) override;
   void writeData(Participant &participant) override;
   void readData(const Participant &participant, double relativeTime) override;

@@ -2,7 +2,7 @@
 // couplet-solid: the structure solver, standalone or coupled.
 //
 //   couplet-solid JOB[.inp] [--restart [FILE]]                     standalone (solvers/solid)
-//   couplet-solid JOB.inp --adapter ADAPTER.yml [--config FILE] [--restart [FILE]]
+//   couplet-solid JOB.inp --adapter ADAPTER.yml [--config FILE] [--restart [FILE] | --start-time T]
 //                                                                  coupled (SolidAdapter)
 #include "SolidAdapter.hpp"
 #include "adapter/AdapterConfig.hpp"
@@ -31,6 +31,8 @@ int main(int argc, char **argv)
   return solid::job::runGuarded([&] {
     const adapter::AdapterConfig config = adapter::readAdapterConfig(coupled->adapterFile, coupled->couplingConfig);
     solid::job::SolidJob job(coupled->input, std::cout, coupled->restart);
+    if (coupled->startTime)
+      job.startAt(*coupled->startTime);
     adapter::SolidAdapter solidAdapter(config, job);
     adapter::CouplingLoop::run(config, solidAdapter, std::cout);
     std::cout << "couplet-solid: done\n";

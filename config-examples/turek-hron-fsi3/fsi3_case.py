@@ -33,8 +33,9 @@ def make_case(run_file, fluid_case, solid_deck, results, tolerances, quick_trace
     quick_trace: the stored trace of the --quick run (None: no --quick version)."""
     case = cc.Case(run_file, config=config, quick_max_time=0.1 if quick_trace else None)
     # --config: the case's coupling configuration (or its --quick copy) instead of adapter.yml's.
+    # alone_args: `./run --flow-first T` computes the flow with the flap held up to T first.
     case.participant("Fluid", "couplet-fluid", [fluid_case, "--adapter", "adapter.yml", "--config", cc.CONFIG],
-                     cwd="fluid")
+                     cwd="fluid", alone_args=[fluid_case])
     case.participant("Solid", "couplet-solid", [solid_deck, "--adapter", "adapter.yml", "--config", cc.CONFIG],
                      cwd="solid")
 

@@ -22,7 +22,12 @@ add_test(NAME integration.adapter-fluid-config-without-adapter
 add_test(NAME integration.adapter-solid-adapter-without-file
          COMMAND ${expect} ${work}/solid-adapter-without-file "^couplet-solid: error: --adapter needs a file"
                  $<TARGET_FILE:couplet-solid> ${flap}/solid/flap.inp --adapter)
-set_tests_properties(integration.adapter-fluid-bad-key integration.adapter-solid-bad-key
+# The fluid starts later than t = 0 from a restart file only (the structure can: --start-time).
+add_test(NAME integration.adapter-fluid-start-time
+         COMMAND ${expect} ${work}/fluid-start-time
+                 "^couplet-fluid: error: --start-time: couplet-fluid starts later than t = 0 from a restart file only; .*--end-time T.*--restart"
+                 $<TARGET_FILE:couplet-fluid> ${flap}/fluid/fluid.yml --adapter ${flap}/fluid/adapter.yml --start-time 1)
+set_tests_properties(integration.adapter-fluid-bad-key integration.adapter-solid-bad-key integration.adapter-fluid-start-time
                      integration.adapter-fluid-config-without-adapter integration.adapter-solid-adapter-without-file
                      PROPERTIES LABELS integration TIMEOUT 30)
 # A coupled run in two parts (run --max-time, then run --restart) equals the run through:

@@ -6,6 +6,9 @@ couplet-solid continue from their restart files and the library from t = 0.1
 (Participant::setStartTime). With the coupling converged tightly (1e-7, initial data on), the
 two runs agree at every window to round-off and solver tolerance (1e-6 of the largest tip
 displacement); the watch-point and iteration logs continue, and run-parts.txt has both parts.
+Then `run --flow-first 0.1`: the flow alone to t = 0.1 (couplet-fluid --end-time), coupled from
+there (couplet-fluid --restart, couplet-solid --start-time 0.1): the logs start at t = 0.1 with
+the flap at rest, the forces before it are the held flap's.
 It runs in the case folder (the runner writes there), with a coupling config of its own."""
 import os
 import re
@@ -35,12 +38,45 @@ def rows(path):
 
 def run(build, *args):
     case = cc.Case(os.path.join(FLAP, "run"), config=CONFIG, quick_max_time=0.2)
-    case.participant("Fluid", "couplet-fluid", ["fluid.yml", "--adapter", "adapter.yml"], cwd="fluid")
+    case.participant("Fluid", "couplet-fluid", ["fluid.yml", "--adapter", "adapter.yml"], cwd="fluid",
+                     alone_args=["fluid.yml"])
     case.participant("Solid", "couplet-solid", ["flap.inp", "--adapter", "adapter.yml"], cwd="solid")
     print(f"run --quick {' '.join(args)}", flush=True)
     code = case.main(["--quick", "--build", build, "--timeout", "120", *args])
     if code != 0:
         fail(f"run --quick {' '.join(args)} exited {code}")
+
+
+def expect_in(log, texts):
+    with open(os.path.join(FLAP, log)) as f:
+        text = f.read()
+    for t in texts:
+        if t not in text:
+            fail(f"{log} does not say '{t}'")
+
+
+def check_restart_logs():
+    expect_in("fluid/Fluid.log", ["restart from results/fluid.restart at t = 0.1"])
+    expect_in("solid/Solid.log", ["restart from flap.restart at t = 0.1"])
+
+
+def check_flow_first():
+    expect_in("fluid/Fluid.log", ["10 steps to t = 0.1 ", "restart from results/fluid.restart at t = 0.1",
+                                  "adapter: the coupling continues at t = 0.1 (restart)"])
+    expect_in("solid/Solid.log", ["starting at t = 0.1 from the initial conditions",
+                                  "adapter: the coupling starts at t = 0.1 (from the initial conditions, --start-time)"])
+    tip, iterations = rows(TIP), rows(ITERATIONS)
+    if [int(r[0]) for r in iterations] != list(range(11, 21)):
+        fail(f"after the flow alone to t = 0.1 the coupling must run windows 11-20, not {[int(r[0]) for r in iterations]}")
+    if abs(tip[0][0] - 0.1) > 1e-12 or len(tip) != 11 or any(abs(x) > 1e-15 for x in tip[0][3:5]):
+        fail(f"the watch-point log must start at t = 0.1 with the flap at rest (11 rows), got {tip[:2]}")
+    if not abs(tip[-1][3]) > 1e-4:
+        fail("the flap did not move after its release at t = 0.1")
+    with open(os.path.join(FLAP, "run-parts.txt")) as f:
+        parts = [line for line in f if line.startswith("part ")]
+    if len(parts) != 2 or "Fluid alone to t = 0.1 s" not in parts[0]:
+        fail(f"run-parts.txt must list the flow alone and the coupled part: {parts}")
+    print("flow first, then coupled from t = 0.1: PASS")
 
 
 def main():
@@ -61,6 +97,9 @@ def main():
         run(build, "--restart")
         parts = rows(TIP)
         iterations = rows(ITERATIONS)
+        check_restart_logs()
+        run(build, "--flow-first", "0.1")
+        check_flow_first()
     finally:
         os.remove(os.path.join(FLAP, CONFIG))
     if len(whole) != 21 or len(parts) != 21:
@@ -77,11 +116,6 @@ def main():
     with open(os.path.join(FLAP, "run-parts.txt")) as f:
         if len([line for line in f if line.startswith("part ")]) != 2:
             fail("run-parts.txt must list the two parts")
-    for log, text in (("fluid/Fluid.log", "restart from results/fluid.restart at t = 0.1"),
-                      ("solid/Solid.log", "restart from flap.restart at t = 0.1")):
-        with open(os.path.join(FLAP, log)) as f:
-            if text not in f.read():
-                fail(f"{log} does not say '{text}'")
     print("coupled restart: PASS")
 
 

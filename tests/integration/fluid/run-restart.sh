@@ -6,7 +6,8 @@
 #   WORKDIR and runs restart.yml once to its end; then split.yml, the same case in
 #   results-split to 0.2 s, and again with --restart to 0.4 s. The force histories and the
 #   last VTU frame of both must be the same bytes. Then --restart once more, at the end
-#   time, must fail and say so; so must a restart file given for another mesh.
+#   time, must fail and say so; so must a restart file given for another mesh. The same
+#   stop from the command line (--end-time 0.2, then --restart) gives the same bytes too.
 set -euo pipefail
 fluid=$1 root=$2 work=$3
 rm -rf "$work"
@@ -41,6 +42,20 @@ cmp results-full/restart_4.vtu results-split/split_4.vtu || fail "the VTU frames
 [ "$(grep -c '<DataSet' results-split/split.pvd)" -eq 5 ] || fail "split.pvd does not hold the 5 frames 0, 0.1, ..., 0.4 s"
 if "$fluid" split.yml --restart > again.log 2> again.err; then fail "a restart at the end time ran"; fi
 grep -q "is at t = 0.4, not before the end time 0.4; raise time.end to go on" again.err || { cat again.err; fail "wrong message at the end time"; }
+# --end-time: restart.yml itself stopped at 0.2 s from the command line, then continued.
+sed 's/results-full/results-end/' restart.yml > endtime.yml
+"$fluid" endtime.yml --end-time 0.2 > end-1.log 2>&1 || { tail -20 end-1.log; fail "the run with --end-time 0.2 failed"; }
+grep -q "20 steps to t = 0.2 " end-1.log || { tail -5 end-1.log; fail "--end-time 0.2 did not stop after 20 steps at 0.2 s"; }
+grep -q "restart: results-end/endtime.restart (t = 0.2; go on with --restart)" end-1.log || { tail -5 end-1.log; fail "no restart file at --end-time reported"; }
+"$fluid" endtime.yml --restart > end-2.log 2>&1 || { tail -20 end-2.log; fail "the run restarted after --end-time failed"; }
+for group in bottom top; do
+  cmp <(grep -v '^#' results-full/forces-$group.csv) <(grep -v '^#' results-end/forces-$group.csv) \
+    || fail "forces-$group.csv after --end-time 0.2 and --restart differs from the run without a stop"
+done
+if "$fluid" endtime.yml --end-time 0.5 > late.log 2> late.err; then fail "--end-time after time.end ran"; fi
+grep -q "end-time 0.5 is not after the start (t = 0) and at most time.end = 0.4" late.err || { cat late.err; fail "wrong message for --end-time after time.end"; }
+if "$fluid" endtime.yml --end-time soon > bad.log 2> bad.err; then fail "--end-time soon ran"; fi
+grep -q "usage: couplet-fluid CASE.yml \[--restart \[FILE\]\] \[--end-time T\]" bad.err || { cat bad.err; fail "no usage for a bad --end-time"; }
 python3 make-mesh.py --nx 21 --output other.msh > /dev/null 2>&1 || fail "make-mesh.py --nx 21 failed"
 sed 's/file: channel.msh/file: other.msh/; s/results-full/results-other/' restart.yml > other.yml
 if "$fluid" other.yml --restart results-full/restart.restart > other.log 2> other.err; then fail "a restart on another mesh ran"; fi

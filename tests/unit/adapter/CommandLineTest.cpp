@@ -14,7 +14,8 @@ namespace {
 using ::testing::HasSubstr;
 using test::adapterErrorOf;
 
-const std::string usage = "INPUT --adapter ADAPTER.yml [--config COUPLING.xml] [--restart [FILE]]";
+const std::string usage =
+    "INPUT --adapter ADAPTER.yml [--config COUPLING.xml] [--restart [FILE] | --start-time T]";
 
 std::string errorOf(const std::vector<std::string> &args)
 {
@@ -93,6 +94,25 @@ TEST(AdapterCommandLine, InputMissing)
   const std::string message = "the solver's input comes first: " + usage;
   EXPECT_EQ(errorOf({"--adapter", "a.yml"}), message);
   EXPECT_EQ(errorOf({"--adapter", "a.yml", "case.yml"}), message);
+}
+
+TEST(AdapterCommandLine, StartTimeIsATimeAndExcludesRestart)
+{
+  const auto later = CommandLine::parse({"flap.inp", "--adapter", "a.yml", "--start-time", "2.5"});
+  ASSERT_TRUE(later.has_value());
+  EXPECT_EQ(later->startTime, std::optional<double>(2.5));
+  EXPECT_FALSE(later->restart.has_value());
+  EXPECT_FALSE(CommandLine::parse({"flap.inp", "--adapter", "a.yml"})->startTime.has_value());
+  EXPECT_EQ(errorOf({"flap.inp", "--adapter", "a.yml", "--start-time"}),
+            "--start-time needs a time >= 0 in seconds: " + usage);
+  EXPECT_EQ(errorOf({"flap.inp", "--adapter", "a.yml", "--start-time", "2s"}),
+            "--start-time needs a time >= 0 in seconds, not '2s': " + usage);
+  EXPECT_EQ(errorOf({"flap.inp", "--adapter", "a.yml", "--start-time", "-1"}),
+            "--start-time needs a time >= 0 in seconds, not '-1': " + usage);
+  EXPECT_EQ(errorOf({"flap.inp", "--adapter", "a.yml", "--start-time", "1", "--start-time", "2"}),
+            "--start-time is given twice: " + usage);
+  EXPECT_THAT(errorOf({"flap.inp", "--adapter", "a.yml", "--start-time", "1", "--restart"}),
+              HasSubstr("--restart and --start-time exclude each other"));
 }
 
 } // namespace

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 #include <streambuf>
@@ -407,6 +408,61 @@ TEST(Restart, RestartKeywordErrors)
   EXPECT_NE(deckError(modes).find("*RESTART, WRITE is in a *FREQUENCY step (job.inp:"), std::string::npos)
       << deckError(modes);
   EXPECT_EQ(deckError(good), "no error");
+}
+
+TEST(Restart, StartAtCountsTheTimeFromTheStartAndChangesNothingElse)
+{
+  // The structure started at rest at t = 1.5 (a coupled run whose flow was computed alone
+  // up to 1.5 s): the same increments and states as from t = 0, the times shifted.
+  const Cantilever beam;
+  TempDir zero("zero"), later("later");
+  writeFile(zero / "job.inp", beam.deck(""));
+  writeFile(later / "job.inp", beam.deck(""));
+  std::ostringstream zeroLog, laterLog;
+  SolidJob fromZero((zero / "job.inp").string(), zeroLog);
+  fromZero.run();
+  SolidJob fromLater((later / "job.inp").string(), laterLog);
+  EXPECT_FALSE(fromLater.startTime().has_value());
+  fromLater.startAt(1.5);
+  EXPECT_EQ(fromLater.startTime(), std::optional<double>(1.5));
+  EXPECT_FALSE(fromLater.restartTime().has_value());
+  fromLater.run();
+  EXPECT_NE(laterLog.str().find("  starting at t = 1.5 from the initial conditions"), std::string::npos)
+      << laterLog.str();
+  EXPECT_EQ(values(fromLater.state().displacement), values(fromZero.state().displacement));
+  EXPECT_EQ(values(fromLater.state().velocity), values(fromZero.state().velocity));
+  EXPECT_EQ(fromLater.state().increment, fromZero.state().increment);
+  EXPECT_NEAR(fromLater.state().totalTime - fromZero.state().totalTime, 1.5, 1e-12);
+  // The printed times: the first increment's 0.5 from t = 0 is 2 from t = 1.5.
+  const std::string zeroDat = readFile(zero / "job.dat"), laterDat = readFile(later / "job.dat");
+  EXPECT_NE(zeroDat.find("for set TIP and time  0.5000000E+00"), std::string::npos) << zeroDat.substr(0, 400);
+  EXPECT_NE(laterDat.find("for set TIP and time  0.2000000E+01"), std::string::npos) << laterDat.substr(0, 400);
+  EXPECT_EQ(laterDat.find("for set TIP and time  0.5000000E+00"), std::string::npos);
+}
+
+TEST(Restart, StartAtRefusesARestartANegativeTimeAndABegunStep)
+{
+  const Cantilever beam;
+  TempDir dir("dir");
+  runThrough(dir, beam.deck());
+  std::ostringstream log;
+  auto errorOf = [](const std::function<void()> &f) {
+    try {
+      f();
+    } catch (const SolidError &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  SolidJob restarted((dir / "job.inp").string(), log, std::string());
+  const std::string twice = errorOf([&] { restarted.startAt(1.0); });
+  EXPECT_NE(twice.find("from its restart file; it cannot also start at t = 1 from the initial conditions"),
+            std::string::npos)
+      << twice;
+  SolidJob fresh((dir / "job.inp").string(), log);
+  EXPECT_NE(errorOf([&] { fresh.startAt(-1.0); }).find("the analysis starts at a time >= 0"), std::string::npos);
+  auto solver = fresh.beginTimeStep(0);
+  EXPECT_NE(errorOf([&] { fresh.startAt(1.0); }).find("after a step of"), std::string::npos);
 }
 
 } // namespace

@@ -4,6 +4,8 @@
 #include "adapter/AdapterError.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <stdexcept>
 
 namespace couplet::adapter {
 
@@ -16,7 +18,7 @@ std::optional<CommandLine> CommandLine::parse(const std::vector<std::string> &ar
     return std::nullopt;
   }
   CommandLine c;
-  const std::string usage = "INPUT --adapter ADAPTER.yml [--config COUPLING.xml] [--restart [FILE]]";
+  const std::string usage = "INPUT --adapter ADAPTER.yml [--config COUPLING.xml] [--restart [FILE] | --start-time T]";
   if (args.empty() || args[0].rfind("--", 0) == 0)
     throw AdapterError("the solver's input comes first: " + usage);
   c.input = args[0];
@@ -29,11 +31,32 @@ std::optional<CommandLine> CommandLine::parse(const std::vector<std::string> &ar
       c.restart = fileFollows ? args[++i] : std::string(); // empty: the solver's own restart file
       continue;
     }
+    if (a == "--start-time") {
+      if (c.startTime)
+        throw AdapterError("--start-time is given twice: " + usage);
+      double t = -1.0;
+      std::size_t used = 0;
+      try {
+        if (fileFollows)
+          t = std::stod(args[i + 1], &used);
+      } catch (const std::exception &) {
+        used = 0;
+      }
+      if (!fileFollows || used != args[i + 1].size() || !std::isfinite(t) || t < 0.0)
+        throw AdapterError("--start-time needs a time >= 0 in seconds" +
+                           (fileFollows ? ", not '" + args[i + 1] + "'" : std::string()) + ": " + usage);
+      c.startTime = t;
+      ++i;
+      continue;
+    }
     if ((a != "--adapter" && a != "--config") || !fileFollows)
       throw AdapterError(a == "--adapter" || a == "--config" ? a + " needs a file: " + usage
                                                              : "unexpected argument '" + a + "' with --adapter: " + usage);
     (a == "--adapter" ? c.adapterFile : c.couplingConfig.emplace()) = args[++i];
   }
+  if (c.restart && c.startTime)
+    throw AdapterError("--restart and --start-time exclude each other: a restart continues at the time of its "
+                       "file; " + usage);
   return c;
 }
 

@@ -18,6 +18,9 @@ public:
   /// True when the solver continues an earlier run from its restart state: the coupling
   /// then starts at time() (Participant::setStartTime).
   virtual bool restarted() const = 0;
+  /// True when the solver starts from its initial conditions later than t = 0 (--start-time):
+  /// the coupling starts at time() too. Solvers without it refuse --start-time.
+  virtual bool startsLater() const { return false; }
   /// Registers the interface meshes (before initialize()).
   virtual void defineMeshes(Participant &participant) = 0;
   /// Writes the write-data of the current state (after a step, or as initial data).

@@ -41,9 +41,10 @@ int CouplingLoop::run(const AdapterConfig &config, CoupledSolver &solver, std::o
   log << "adapter: participant " << config.participant << ", coupling configuration " << config.couplingConfig
       << "\n";
   Participant participant(config.participant, config.couplingConfig, 0, 1);
-  if (solver.restarted()) {
+  if (solver.restarted() || solver.startsLater()) {
     participant.setStartTime(solver.time());
-    log << "adapter: the coupling continues at t = " << solver.time() << " (restart)\n";
+    log << "adapter: the coupling " << (solver.restarted() ? "continues" : "starts") << " at t = " << solver.time()
+        << (solver.restarted() ? " (restart)\n" : " (from the initial conditions, --start-time)\n");
   }
   {
     Stopwatch w(data);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 // The standalone fluid solver's command line:
 //
-//   couplet-fluid cavity.yml
-//   couplet-fluid cavity.yml --restart [FILE]
+//   couplet-fluid cavity.yml [--end-time T]
+//   couplet-fluid cavity.yml --restart [FILE] [--end-time T]
 //
 // 1. Read and check the case file and its mesh (run::FluidRun; every error names the file,
 //    line and key).
@@ -18,6 +18,7 @@
 
 #include <iostream>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,7 @@ namespace couplet::fluid::run {
 
 const char *usage()
 {
-  return "usage: couplet-fluid CASE.yml [--restart [FILE]]\n"
+  return "usage: couplet-fluid CASE.yml [--restart [FILE]] [--end-time T]\n"
          "       couplet-fluid CASE.yml --adapter ADAPTER.yml [--config COUPLING.xml]\n"
          "\n"
          "Runs the incompressible PIMPLE solver on the case: the mesh (Gmsh .msh or an OpenFOAM\n"
@@ -37,6 +38,8 @@ const char *usage()
          "  <case>.restart       the whole state, at output.restart-interval and at the end\n"
          "--restart [FILE]: continue from FILE (default: the case's <case>.restart) up to the\n"
          "case's end time; the histories of the earlier run are kept up to the restart time.\n"
+         "--end-time T: stop at T (before the case's time.end) and write the restart file there,\n"
+         "e.g. to compute the flow alone up to T and couple from there (--adapter ... --restart).\n"
          "--adapter: couple the time steps to other participants as the adapter file says\n"
          "(docs/adapter-guide.md); --config replaces its coupling configuration.\n"
          "Exit code 0 on success, 1 on an input or solver error (message on stderr).\n";
@@ -54,14 +57,33 @@ int standalone(const std::vector<std::string> &args)
     return 0;
   }
   std::optional<std::string> restart;
-  if (args.size() >= 2 && args[1] == "--restart" && args.size() <= 3) {
-    restart = args.size() == 3 ? args[2] : std::string();
-  } else if (args.size() != 1 || args[0].rfind("--", 0) == 0) {
+  std::optional<double> endTime;
+  bool ok = !args.empty() && args[0].rfind("--", 0) != 0;
+  for (std::size_t i = 1; ok && i < args.size(); ++i) {
+    const bool valueFollows = i + 1 < args.size() && args[i + 1].rfind("--", 0) != 0;
+    if (args[i] == "--restart" && !restart) {
+      restart = valueFollows ? args[++i] : std::string();
+    } else if (args[i] == "--end-time" && !endTime && valueFollows) {
+      std::size_t used = 0;
+      try {
+        endTime = std::stod(args[i + 1], &used);
+      } catch (const std::exception &) {
+        used = 0;
+      }
+      ok = used == args[i + 1].size();
+      ++i;
+    } else {
+      ok = false;
+    }
+  }
+  if (!ok) {
     std::cerr << usage();
     return 1;
   }
   return runGuarded([&] {
     FluidRun run(args[0], std::cout, restart);
+    if (endTime)
+      run.setEndTime(*endTime);
     run.run();
   });
 }

@@ -53,7 +53,7 @@ double nextMultiple(double t, double start, double interval)
 } // namespace
 
 FluidRun::FluidRun(const std::string &caseFile, std::ostream &log, std::optional<std::string> restart)
-    : _config(config::readCase(caseFile)), _log(log)
+    : _config(config::readCase(caseFile)), _log(log), _end(_config.time.end)
 {
   mesh::PolyMesh mesh = loadChecked(_config);
   _fingerprint = mesh::MeshFingerprint::of(mesh);
@@ -113,9 +113,19 @@ FluidRun::FluidRun(const std::string &caseFile, std::ostream &log, std::optional
 
 FluidRun::~FluidRun() = default;
 
+void FluidRun::setEndTime(double t)
+{
+  const double eps = 1e-9 * _config.time.step;
+  if (!std::isfinite(t) || t <= _solver->time() + eps || t > _config.time.end + eps)
+    throw FluidError(_config.time.where, "--end-time " + format("%.9g", t) + " is not after the start (t = " +
+                                             format("%.9g", _solver->time()) + ") and at most time.end = " +
+                                             format("%.9g", _config.time.end) + "; give a time in between");
+  _end = std::min(t, _config.time.end);
+}
+
 int FluidRun::run()
 {
-  const double end = _config.time.end;
+  const double end = _end;
   const double dt = _config.time.step;
   while (_solver->time() < end - 1e-9 * dt) {
     // The last step ends exactly at the end time; a remainder that is the step up to
@@ -215,7 +225,7 @@ void FluidRun::progress()
                  r.pressureIterations, r.continuityError, r.wallSeconds);
   if (_solver->meshMotion() != nullptr)
     line += format(" (motion %.3f)", r.motionSeconds);
-  const double left = (_config.time.end - r.time) / r.dt * (_wallSeconds / _steps);
+  const double left = (_end - r.time) / r.dt * (_wallSeconds / _steps);
   line += "  left " + clock(left);
   _log << line << "\n";
   _log.flush();
@@ -234,7 +244,7 @@ void FluidRun::printSummary()
   _log << "  results: " << _series->pvdPath().string() << "\n";
   if (_lastRestartTime == _solver->time())
     _log << "  restart: " << _restartPath.string() << " (t = " << format("%.9g", _lastRestartTime)
-         << "; go on with --restart and a later time.end)\n";
+         << "; go on with --restart" << (_end < _config.time.end ? "" : " and a later time.end") << ")\n";
 }
 
 } // namespace couplet::fluid::run

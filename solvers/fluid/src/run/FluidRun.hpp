@@ -44,6 +44,12 @@ public:
 
   /// Runs from the start time to the end time; returns the number of steps.
   int run();
+  /// Ends run() at @p t instead of the case's time.end (`--end-time`), e.g. to compute a
+  /// flow alone up to t and couple from its restart file there.
+  /// @throws FluidError unless the current time < t <= time.end.
+  void setEndTime(double t);
+  /// The time run() ends at: time.end, or setEndTime()'s.
+  double endTime() const { return _end; }
   /// One time step of size dt (solver hooks, then writeOutput and the progress line).
   /// @p output false: only the hooks and the progress line (a coupling adapter writes
   /// the output and the restart files once a window is accepted).
@@ -77,6 +83,7 @@ private:
   double _nextVtu = 0.0, _nextRestart = 0.0;
   double _lastRestartTime = -1e300;
   bool _restarted = false;
+  double _end = 0.0;
   double _lastForceTime = -1e300, _lastVtuTime = -1e300;
   int _steps = 0;
   double _wallSeconds = 0.0, _motionSeconds = 0.0;

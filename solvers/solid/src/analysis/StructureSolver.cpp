@@ -330,6 +330,16 @@ void StructureSolver::restoreState(const SolverState &state)
   _solved = false;
 }
 
+void StructureSolver::startAtTotalTime(double totalTime)
+{
+  if (_state.increment != 0 || _state.stepTime != 0.0)
+    throw SolidError(_step.where, "the start time of step " + std::to_string(_stepIndex + 1) +
+                                      " can only be set before its first increment");
+  if (!std::isfinite(totalTime) || totalTime < 0.0)
+    throw SolidError(_step.where, "start time " + std::to_string(totalTime) + ": the analysis starts at a time >= 0");
+  _state.totalTime = totalTime;
+}
+
 void StructureSolver::resume(const SolverState &state, const Eigen::VectorXd &stepStart)
 {
   const Eigen::Index n = _system.dofCount();

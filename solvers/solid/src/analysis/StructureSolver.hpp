@@ -74,6 +74,10 @@ public:
   /// that follow give the same numbers, bit for bit, as in the earlier run.
   /// @throws SolidError when the vectors do not have the model's dof count.
   void resume(const SolverState &state, const Eigen::VectorXd &stepStart);
+  /// Counts the analysis time from @p totalTime (>= 0) instead of the previous state's:
+  /// a job started later than t = 0 (SolidJob::startAt). Before the first increment only.
+  /// @throws SolidError after an increment, or for a negative or non-finite time.
+  void startAtTotalTime(double totalTime);
   /// The displacement at the start of the step (the start of the prescribed ramp).
   const Eigen::VectorXd &stepStartDisplacement() const { return _startDisplacement; }
 

@@ -8,6 +8,7 @@
 #include "util/SolidError.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <fstream>
@@ -142,6 +143,19 @@ void SolidJob::run()
   _log << "couplet-solid: done\n";
 }
 
+void SolidJob::startAt(double t)
+{
+  if (_restartTime)
+    throw SolidError("the job restarts at t = " + format("%.9g", *_restartTime) + " from its restart file; it "
+                     "cannot also start at t = " + format("%.9g", t) + " from the initial conditions");
+  if (!std::isfinite(t) || t < 0.0)
+    throw SolidError("start time " + format("%.9g", t) + " of " + _job + ": the analysis starts at a time >= 0");
+  if (_begun)
+    throw SolidError("SolidJob::startAt() after a step of " + _job + " began; call it before the first step");
+  _startTime = t;
+  _log << "  starting at t = " << format("%.9g", t) << " from the initial conditions\n";
+}
+
 std::unique_ptr<analysis::StructureSolver> SolidJob::beginTimeStep(std::size_t s)
 {
   if (_resume && s != _resume->step)
@@ -151,6 +165,9 @@ std::unique_ptr<analysis::StructureSolver> SolidJob::beginTimeStep(std::size_t s
   _output->beginStep(s);
   const model::Step &step = _model.steps[s];
   auto solver = std::make_unique<analysis::StructureSolver>(_model, s, _hasState ? &_state : nullptr, &_log);
+  if (_startTime && !_hasState)
+    solver->startAtTotalTime(*_startTime);
+  _begun = true;
   _increments = analysis::IncrementControl{};
   _stepIterations = 0;
   if (_resume) {

@@ -59,6 +59,13 @@ public:
   const analysis::SolverState &state() const { return _state; }
   /// The total time the job restarted at (nothing without a restart).
   std::optional<double> restartTime() const { return _restartTime; }
+  /// Starts the analysis at total time @p t from the deck's initial conditions (at rest
+  /// unless the deck says otherwise) instead of at 0: for a coupled run whose peer restarts
+  /// at t, e.g. a flow computed alone up to t with the structure held. Before any step.
+  /// @throws SolidError after a restart, for t < 0, or once a step has begun.
+  void startAt(double t);
+  /// The total time the job starts at after startAt() (nothing without).
+  std::optional<double> startTime() const { return _startTime; }
 
   /// Runs every step standalone (from firstStep()).
   void run();
@@ -94,6 +101,8 @@ private:
   std::filesystem::path _restartPath;
   std::size_t _firstStep = 0;
   std::optional<double> _restartTime;
+  std::optional<double> _startTime;
+  bool _begun = false; ///< a step has begun (startAt() is too late)
   std::optional<restart::RestartData> _resume; ///< until beginTimeStep(firstStep())
   analysis::IncrementControl _increments;     ///< run(): StepRunner's incrementation
   std::optional<std::string> _lastRestart;     ///< "t = ..., step K, increment I" of the last file
