@@ -92,9 +92,11 @@ def quick_report(run, series, trace_file):
     with open(run.path(trace_file)) as f:
         rows = [r for r in csv.DictReader(line for line in f if not line.startswith("#"))]
     stored = {k: float(rows[-1][k]) for k in rows[-1]}
-    # The start: drag grows with the inflow; u_y(A) and lift are still small (lift is at the
-    # level of the solver tolerances, so it gets an absolute band).
-    for name, column, tolerance, relative, unit in (("u_y(A)", "uy", 0.10, True, "m"), ("drag", "drag", 0.05, True, "N/m"),
+    # The start: drag grows with the inflow and bends the flap downstream (u_x); lift and u_y
+    # are at the level of the solver and coupling tolerances (u_y(A) about 1e-7 m, which
+    # the first iterations' path changes by half), so they get absolute bands.
+    for name, column, tolerance, relative, unit in (("u_x(A)", "ux", 0.05, True, "m"), ("u_y(A)", "uy", 2e-6, False, "m"),
+                                                    ("drag", "drag", 0.05, True, "N/m"),
                                                     ("lift", "lift", 1.0, False, "N/m")):
         t, y = series[name]
         if abs(t[-1] - stored["time"]) > 1e-9:

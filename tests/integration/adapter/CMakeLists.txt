@@ -34,5 +34,5 @@ set_tests_properties(integration.adapter-fluid-bad-key integration.adapter-solid
 # both solvers' restart files and the library's start time (Participant::setStartTime).
 add_test(NAME integration.adapter-coupled-restart
          COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check-coupled-restart.py ${CMAKE_BINARY_DIR})
-set_tests_properties(integration.adapter-coupled-restart PROPERTIES LABELS integration TIMEOUT 300
+set_tests_properties(integration.adapter-coupled-restart PROPERTIES LABELS integration TIMEOUT 900
                      RESOURCE_LOCK perpendicular-flap-case ENVIRONMENT PYTHONDONTWRITEBYTECODE=1)

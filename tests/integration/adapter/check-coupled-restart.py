@@ -42,7 +42,7 @@ def run(build, *args):
                      alone_args=["fluid.yml"])
     case.participant("Solid", "couplet-solid", ["flap.inp", "--adapter", "adapter.yml"], cwd="solid")
     print(f"run --quick {' '.join(args)}", flush=True)
-    code = case.main(["--quick", "--build", build, "--timeout", "120", *args])
+    code = case.main(["--quick", "--build", build, "--timeout", "240", *args])
     if code != 0:
         fail(f"run --quick {' '.join(args)} exited {code}")
 

@@ -256,6 +256,42 @@ TEST(PimpleSolver, InterfaceQueriesMoveACoupledPatchAndGiveItsTractions)
   EXPECT_EQ(solver.mesh().points(), p1);
 }
 
+TEST(PimpleSolver, ACoupledPatchHeldAtZeroLeavesTheMeshStatic)
+{
+  // The flow computed alone with the structure held (couplet-fluid CASE.yml --end-time T,
+  // a `coupled` patch that nobody moves): no motion solve and no geometry update, the same
+  // steps as on a static mesh, until the patch is displaced.
+  mesh::PolyMesh mesh = box2d(16, 8, 2.0, 1.0, 0.1);
+  config::CaseConfig fixedCase = poiseuilleCase(mesh, 1.0);
+  PimpleSolver fixedMesh(fixedCase, box2d(16, 8, 2.0, 1.0, 0.1));
+  config::CaseConfig c = fixedCase;
+  c.motion = motionFromBottom(c, config::MotionBc::Type::Fixed, config::MotionBc::Type::Coupled);
+  PimpleSolver held(c, std::move(mesh));
+  const std::vector<Eigen::Vector3d> x0 = held.mesh().points();
+  for (int step = 0; step < 3; ++step) {
+    for (PimpleSolver *s : {&fixedMesh, &held}) {
+      s->preSolve(0.05);
+      s->solve();
+      s->postSolve();
+    }
+    EXPECT_EQ(held.report().motionSeconds, 0.0) << "step " << step;
+  }
+  EXPECT_EQ(held.mesh().points(), x0);
+  EXPECT_FALSE(held.saveState().moving);
+  EXPECT_EQ(held.velocity().cells(), fixedMesh.velocity().cells());
+  EXPECT_EQ(held.pressure().cells(), fixedMesh.pressure().cells());
+  // Released: the patch moves the mesh from the next step on.
+  std::vector<Eigen::Vector3d> d;
+  for (const Eigen::Vector3d &x : held.patchPoints("bottom"))
+    d.emplace_back(0.0, 0.02 * std::sin(M_PI * x.x() / 2.0), 0.0);
+  held.setPatchDisplacement("bottom", d);
+  held.preSolve(0.05);
+  held.solve();
+  held.postSolve();
+  EXPECT_TRUE(held.saveState().moving);
+  EXPECT_NE(held.mesh().points(), x0);
+}
+
 INSTANTIATE_TEST_SUITE_P(TimeSchemes, UniformFlowOnMovingMesh,
                          ::testing::Values(config::SchemesConfig::Time::Euler, config::SchemesConfig::Time::Backward));
 

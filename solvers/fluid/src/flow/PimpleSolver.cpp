@@ -201,7 +201,9 @@ void PimpleSolver::solve()
     throw FluidError("PimpleSolver::solve() called before preSolve(dt); call preSolve first");
   // Mesh motion by movePoints() before solve() is outside this step's clock: add it.
   const double motionBefore = _report.motionSeconds;
-  if (_motion && !_movedThisStep) {
+  // A mesh that never moved and whose motion is at rest (a coupled patch run alone, say)
+  // stays the static mesh it is: no motion solve, no geometry update.
+  if (_motion && !_movedThisStep && !(!_moving && _motion->atRest(_time))) {
     const auto motionStart = std::chrono::steady_clock::now();
     std::vector<Eigen::Vector3d> points = _motion->solve(_geometry, _time);
     const double solveSeconds = seconds(motionStart);

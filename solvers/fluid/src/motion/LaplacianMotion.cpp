@@ -208,6 +208,19 @@ void LaplacianMotion::prescribed(double t, std::vector<Eigen::Vector3d> &value, 
   }
 }
 
+bool LaplacianMotion::atRest(double t) const
+{
+  auto zero = [](const std::vector<Eigen::Vector3d> &v) {
+    return std::all_of(v.begin(), v.end(), [](const Eigen::Vector3d &x) { return x.isZero(0.0); });
+  };
+  if (!zero(_cellDisplacement.cells()) || !zero(_cellDisplacement.boundary()) || !zero(_pointDisplacement))
+    return false;
+  std::vector<Eigen::Vector3d> fixed;
+  std::vector<char> isSet;
+  prescribed(t, fixed, isSet);
+  return zero(fixed);
+}
+
 std::vector<Eigen::Vector3d> LaplacianMotion::solve(const fv::FvGeometry &moved, double t)
 {
   // The geometry the equation is discretised on: the current mesh, or the initial one.

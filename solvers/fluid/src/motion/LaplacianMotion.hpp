@@ -43,6 +43,10 @@ public:
 
   /// Solves for the displacement at time @p t on the current mesh; returns the new points.
   std::vector<Eigen::Vector3d> solve(const fv::FvGeometry &current, double t);
+  /// True when solve() at @p t would leave every point where it started: all prescribed
+  /// displacements (fixed, coupled, oscillating) are zero and so is the displacement field
+  /// (e.g. a coupled patch run alone, its flow computed with the structure held).
+  bool atRest(double t) const;
 
   const std::vector<Eigen::Vector3d> &pointDisplacement() const { return _pointDisplacement; }
   const std::vector<Eigen::Vector3d> &initialPoints() const { return _points0; }
