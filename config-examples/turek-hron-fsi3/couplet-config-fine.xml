@@ -47,6 +47,9 @@
     <max-time value="7.0" />
     <time-window-size value="0.0005" />
     <max-iterations value="50" />
+    <!-- The first guess of each window extrapolated from the last two (a Couplet extension):
+         28 % fewer iterations in the start-up at this window size (README). -->
+    <extrapolation-order value="1" />
     <exchange data="Force" mesh="Solid-Mesh" from="Fluid" to="Solid" />
     <exchange data="Displacement" mesh="Solid-Mesh" from="Solid" to="Fluid" />
     <relative-convergence-measure data="Force" mesh="Solid-Mesh" limit="1e-3" />
