@@ -97,6 +97,9 @@ public:
   /// time in the window that follows; watch-point and iteration logs keep the earlier
   /// run's rows before it. Both participants must restart at the same time: initialize()
   /// fails otherwise. The acceleration starts without the earlier run's history.
+  /// Every exchanged data is then initial data (requiresInitialData() is true): the solver
+  /// writes the values of its restart state before initialize(), so the first iteration
+  /// starts from the state the restart continues, as it would have in the earlier run.
   /// @pre before initialize(); a fixed <time-window-size value="..."/>
   void setStartTime(double time);
 

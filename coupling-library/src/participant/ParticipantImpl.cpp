@@ -184,8 +184,14 @@ void ParticipantImpl::setStartTime(double time) {
 bool ParticipantImpl::requiresInitialData() {
   requireState(State::Constructed, "requiresInitialData()");
   for (const auto &e : _schemeConfig->exchanges)
-    if (e.from == _name && e.initialize) return true;
+    if (e.from == _name && initializes(e)) return true;
   return false;
+}
+
+bool ParticipantImpl::initializes(const config::ExchangeConfig &e) const {
+  // A run that starts later (a restart) exchanges all its data at initialize(): the values
+  // of the state it starts from, which the earlier run's last window ended with.
+  return e.initialize || _startTime.has_value();
 }
 
 void ParticipantImpl::initialize() {
@@ -322,7 +328,7 @@ void ParticipantImpl::buildScheme() {
     if (e.from != _name && e.to != _name) continue;
     DataSlot &d = slot(e.data, e.mesh);
     _couplingData.push_back(std::make_unique<coupling::CouplingData>(e.data, e.mesh, d.components, d.waveform,
-                                                                     e.substeps, e.initialize));
+                                                                     e.substeps, initializes(e)));
     if (e.from == _name) _scheme->addSendData(*_couplingData.back());
     else _scheme->addReceiveData(*_couplingData.back());
   }

@@ -58,6 +58,9 @@ public:
   template <class F> auto guarded(F &&action) -> decltype(action());
 
 private:
+  /// Whether an exchange sends initial data: initialize="true", or every exchange of a run
+  /// that starts later than t = 0 (setStartTime).
+  bool initializes(const config::ExchangeConfig &exchange) const;
   enum class State { Constructed, Initialized, Finalized, Failed };
   struct MappingEntry {
     const config::MappingConfig *config;
