@@ -127,17 +127,21 @@ int main(int argc, char **argv) {
     const int comps = participant.getDataDimensions(me.mesh, me.writeData);
     const std::size_t n = static_cast<std::size_t>(opt.vertices) * comps;
     std::vector<double> readValues(n, 0.0), writeValues(n, 0.0);
-    // Initial data, if the configuration asks for them: the local model at t = 0 with
-    // nothing read yet.
-    for (int i = 0; i < opt.vertices; ++i)
-      for (int c = 0; c < comps; ++c)
-        writeValues[static_cast<std::size_t>(i) * comps + c] = me.f(coords[static_cast<std::size_t>(i) * dim], c, 0.0);
-    if (participant.requiresInitialData()) participant.writeData(me.mesh, me.writeData, ids, writeValues);
-
-    // 3. Initialize: connect, exchange meshes, compute mappings. A restarted run starts
-    //    the coupling at its restart time.
+    // A restarted run starts the coupling at its restart time (before requiresInitialData():
+    // a restart exchanges all data at initialize()).
     const double start = opt.startTime >= 0.0 ? opt.startTime : 0.0;
     if (opt.startTime >= 0.0) participant.setStartTime(start);
+    // Initial data, if the configuration (or a restart) asks for them: the local model at the
+    // start time with nothing read yet.
+    for (int i = 0; i < opt.vertices; ++i)
+      for (int c = 0; c < comps; ++c)
+        writeValues[static_cast<std::size_t>(i) * comps + c] = me.f(coords[static_cast<std::size_t>(i) * dim], c, start);
+    if (participant.requiresInitialData()) {
+      participant.writeData(me.mesh, me.writeData, ids, writeValues);
+      std::cout << opt.participant << ": initial data written at t = " << start << "\n";
+    }
+
+    // 3. Initialize: connect, exchange meshes, compute mappings.
     participant.initialize();
     double initialError = 0.0;
     if (opt.expectInitialData) {

@@ -125,6 +125,8 @@ names = [a.get('Name') for a in p.find('PointData')]; assert 'Data-One' in names
     [ $rc_one -eq 0 ] && [ $rc_two -eq 0 ] || fail "the restarted run must finish (exit $rc_one, $rc_two)"
     grep -q "check passed" SolverOne.log && grep -q "check passed" SolverTwo.log || fail "restarted run: wrong values"
     grep -q "5 time windows, t = 1" SolverTwo.log || fail "the restarted run must do windows 6-10 only"
+    grep -q "SolverOne: initial data written at t = 0.5" SolverOne.log && grep -q "SolverTwo: initial data written at t = 0.5" SolverTwo.log \
+      || fail "a restart exchanges all data at initialize(): both must write their restart values first"
     python3 - <<'PY' || fail "the logs of the restarted run do not continue the earlier run's"
 import math
 def rows(path):
