@@ -59,8 +59,11 @@
       <data name="Force" mesh="Solid-Mesh" />
       <preconditioner type="residual-sum" />
       <initial-relaxation value="0.1" />
-      <max-used-iterations value="50" />
-      <time-windows-reused value="10" />
+      <!-- 200 columns, 20 windows: at this window the iterations per window are 6-9, so 50
+           columns kept only the last 5 windows (9.3 iterations per window just after the
+           release at 2 s; 6.0 with 200 / 20 in the windows after; README). -->
+      <max-used-iterations value="200" />
+      <time-windows-reused value="20" />
       <filter type="QR2" limit="1e-3" />
     </acceleration:IQN-ILS>
   </coupling-scheme:parallel-implicit>
