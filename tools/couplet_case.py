@@ -55,6 +55,10 @@ class CaseError(Exception):
     """A mistake in the case or the build: printed as `run: message`, exit 1."""
 
 
+def _same_time(a, b):
+    return abs(a - b) <= 1e-9 * max(1.0, abs(a), abs(b))
+
+
 def _hms(seconds):
     return str(datetime.timedelta(seconds=int(round(seconds))))
 
@@ -273,7 +277,8 @@ class Case:
         parser.add_argument("--flow-first", type=float, metavar="T",
                             help="compute the flow alone up to T (the structure held), then couple from T: the flow "
                                  "restarts from its restart file there, the others start at T from their initial "
-                                 "conditions (--start-time T)")
+                                 "conditions (--start-time T); with --max-time T only the flow alone, continued by "
+                                 "--restart")
         parser.add_argument("build_dir", nargs="?", help=argparse.SUPPRESS)  # the old `run BUILD_DIR`
         args = parser.parse_args(argv)
         self.summary = [f"case {self.name} ({'quick' if args.quick else 'full'} run), "
@@ -333,6 +338,8 @@ class Case:
             raise CaseError("this case has no --quick version (Case(..., quick_max_time=...))")
         if args.max_time is not None and args.max_time <= 0:
             raise CaseError(f"--max-time {args.max_time:g}: give a time > 0")
+        if args.flow_first is not None and args.max_time is not None and _same_time(args.flow_first, args.max_time):
+            return self._flow_alone_part(args)
         max_time = args.max_time if args.max_time is not None else self.quick_max_time if args.quick else None
         if max_time is not None:
             config = os.path.splitext(self.config)[0] + (".quick.xml" if args.quick and args.max_time is None
@@ -346,6 +353,12 @@ class Case:
         except ValueError as e:
             raise CaseError(str(e)) from None
         flow = self._flow_first(args, info) if args.flow_first is not None else None
+        start_time = args.flow_first
+        if args.restart and flow is None:
+            start_time = self._after_flow_alone()
+            if start_time is not None:  # the run so far: its flow alone only (--flow-first T --max-time T)
+                flow = self._flow_participant()
+                flow.append_log = True
         self._clean(info, args.restart)
         for p in self.participants:
             a = p.quick_args if args.quick and p.quick_args is not None else p.args
@@ -353,17 +366,17 @@ class Case:
             a = [os.path.relpath(config, p.cwd) if x is CONFIG else str(x) for x in a]
             if config != self.config and not uses_config:
                 a += ["--config", config]
-            if args.restart or p is flow:
+            if (args.restart and start_time is None) or p is flow:
                 a += ["--restart"]
             elif flow is not None:
-                a += ["--start-time", repr(args.flow_first)]
+                a += ["--start-time", repr(start_time)]
             p.command = [p.resolved] + a
         windows = f"{info['windows']} windows" if info["windows"] else "windows"
         print(f"case {self.name}: {info['scheme']} coupling of {', '.join(p.name for p in self.participants)}, "
               f"{windows}" + (f" of {info['window_size']:g} s" if info["window_size"] else "")
               + (f" up to t = {info['max_time']:g} s" if info["max_time"] else "")
               + (" (--quick)" if args.quick else "") + (", restarted" if args.restart else "")
-              + (f", from t = {args.flow_first:g} s after the flow alone" if flow is not None else ""))
+              + (f", from t = {start_time:g} s after the flow alone" if flow is not None else ""))
         self.summary[0] += f", {info['scheme']}, {windows}"
         for p in self.participants:
             print(f"  {p.name}: {' '.join(p.command)}  > {os.path.relpath(p.log, self.dir)}")
@@ -397,18 +410,13 @@ class Case:
         t = args.flow_first
         if args.restart:
             raise CaseError("--flow-first starts a run; --restart continues one: give one of them")
-        flows = [p for p in self.participants if p.alone_args is not None]
-        if len(flows) != 1:
-            raise CaseError("--flow-first needs one participant that can run alone (participant(..., alone_args=...)); "
-                            + ("this case declares none" if not flows else
-                               "this case declares " + ", ".join(p.name for p in flows)))
+        flow = self._flow_participant()
         window = info["window_size"]
         if not t > 0 or (info["max_time"] is not None and t >= info["max_time"] * (1 - 1e-9)):
             raise CaseError(f"--flow-first {t:g}: give a time after 0 and before the coupling's end"
                             + (f" (t = {info['max_time']:g} s)" if info["max_time"] is not None else ""))
         if window and abs(t / window - round(t / window)) > 1e-6 * max(1.0, t / window):
             raise CaseError(f"--flow-first {t:g} is not the end of a time window of {window:g} s; give a multiple of it")
-        flow = flows[0]
         flow.command = [flow.resolved] + [str(x) for x in flow.alone_args] + ["--end-time", repr(t)]
         print(f"case {self.name}: {flow.name} alone up to t = {t:g} s (the others held)")
         print(f"  {flow.name}: {' '.join(flow.command)}  > {os.path.relpath(flow.log, self.dir)}", flush=True)
@@ -440,10 +448,44 @@ class Case:
         with open(os.path.join(self.dir, "run-parts.txt"), "w") as f:
             f.write(f"part 1: {datetime.datetime.now():%Y-%m-%d %H:%M}, {flow.name} alone to t = {t:g} s, "
                     f"wall {wall:.1f} s\n")
-        print(f"run: {flow.name} alone to t = {t:g} s in {_hms(wall)}; coupling from there", flush=True)
+        then = "" if args.max_time is not None and _same_time(t, args.max_time) else "; coupling from there"
+        print(f"run: {flow.name} alone to t = {t:g} s in {_hms(wall)}{then}", flush=True)
         flow.append_log = True
         flow.process, flow.thread, flow.ended = None, None, None  # started again for the coupling
         return flow
+
+    def _flow_participant(self):
+        flows = [p for p in self.participants if p.alone_args is not None]
+        if len(flows) != 1:
+            raise CaseError("--flow-first needs one participant that can run alone (participant(..., alone_args=...)); "
+                            + ("this case declares none" if not flows else
+                               "this case declares " + ", ".join(p.name for p in flows)))
+        return flows[0]
+
+    def _flow_alone_part(self, args):
+        """--flow-first T --max-time T: only part 1, the flow alone up to T; --restart couples
+        from there."""
+        if self.config is None:
+            raise CaseError("--flow-first needs a coupled case")
+        try:
+            info = read_coupling_config(self.config)
+        except ValueError as e:
+            raise CaseError(str(e)) from None
+        self._clean(info)
+        self._flow_first(args, info)
+        return self._finish(0, f"run: part done, the flow alone to t = {args.flow_first:g} s; continue with --restart "
+                               "[--max-time T]: the coupling starts there")
+
+    def _after_flow_alone(self):
+        """T when run-parts.txt holds only part 1, the flow alone up to T (the coupling has not
+        started, so the others start at T); None otherwise."""
+        path = os.path.join(self.dir, "run-parts.txt")
+        if not os.path.isfile(path):
+            return None
+        with open(path) as f:
+            parts = [line for line in f if line.startswith("part ")]
+        match = re.search(r" alone to t = (\S+) s,", parts[0]) if len(parts) == 1 else None
+        return float(match.group(1)) if match else None
 
     def _record_part(self, args, info, wall):
         """Appends this run's wall time to run-parts.txt (started afresh by a run that is not a

@@ -8,7 +8,8 @@ two runs agree at every window to round-off and solver tolerance (1e-6 of the la
 displacement); the watch-point and iteration logs continue, and run-parts.txt has both parts.
 Then `run --flow-first 0.1`: the flow alone to t = 0.1 (couplet-fluid --end-time), coupled from
 there (couplet-fluid --restart, couplet-solid --start-time 0.1): the logs start at t = 0.1 with
-the flap at rest, the forces before it are the held flap's.
+the flap at rest, the forces before it are the held flap's. The same with the flow alone as a part
+of its own (`run --flow-first 0.1 --max-time 0.1`, then `run --restart`).
 It runs in the case folder (the runner writes there), with a coupling config of its own."""
 import os
 import re
@@ -100,6 +101,15 @@ def main():
         check_restart_logs()
         run(build, "--flow-first", "0.1")
         check_flow_first()
+        released = rows(TIP)
+        run(build, "--flow-first", "0.1", "--max-time", "0.1")  # the flow alone as a part of its own
+        with open(os.path.join(FLAP, "run-parts.txt")) as f:
+            if sum(line.startswith("part ") for line in f) != 1:
+                fail("--flow-first 0.1 --max-time 0.1 must run the flow alone only (one part)")
+        run(build, "--restart")
+        check_flow_first()
+        if rows(TIP) != released:
+            fail("the flow alone as a part, then --restart, must give the run of --flow-first 0.1")
     finally:
         os.remove(os.path.join(FLAP, CONFIG))
     if len(whole) != 21 or len(parts) != 21:

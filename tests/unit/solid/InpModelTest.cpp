@@ -11,6 +11,8 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 using namespace couplet::solid;
@@ -411,4 +413,46 @@ TEST_F(InpTest, ExtraFieldsAreNotIgnored)
             "job.inp:2: *NODE: field 5 ('7') is not supported; this line takes at most 4 fields");
   EXPECT_EQ(errorOf(kCube + kMaterial + "*STEP\n*STATIC\n*END STEP\nstray\n"),
             "job.inp:23: *END STEP takes no data lines; this line must start with '*' or '**'");
+}
+
+TEST_F(InpTest, InitialVelocitiesExpandSetsNodeByNode)
+{
+  const Model m = load(kCube + kMaterial + "*NSET, NSET=TOP\n5, 6, 7, 8\n*INITIAL CONDITIONS, TYPE=VELOCITY\n"
+                                           "TOP, 2, 0.5\n1, 1, -1.5e-1\n" + kStaticStep);
+  ASSERT_EQ(m.initialVelocities.size(), 5U);
+  EXPECT_EQ(m.initialVelocities[0].node, 5);
+  EXPECT_EQ(m.initialVelocities[3].node, 8);
+  EXPECT_EQ(m.initialVelocities[3].dof, 2);
+  EXPECT_DOUBLE_EQ(m.initialVelocities[3].value, 0.5);
+  EXPECT_EQ(m.initialVelocities[4].node, 1);
+  EXPECT_EQ(m.initialVelocities[4].dof, 1);
+  EXPECT_DOUBLE_EQ(m.initialVelocities[4].value, -0.15);
+  EXPECT_EQ(m.initialVelocities[4].where.line, 24);
+}
+
+TEST_F(InpTest, InitialConditionErrors)
+{
+  const std::string ic = "*INITIAL CONDITIONS, TYPE=VELOCITY\n";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"*INITIAL CONDITIONS, TYPE=DISPLACEMENT\n1, 1, 0.1\n",
+       "job.inp:20: *INITIAL CONDITIONS: TYPE=DISPLACEMENT is not supported; use VELOCITY"},
+      {"*INITIAL CONDITIONS\n1, 1, 0.1\n",
+       "job.inp:20: *INITIAL CONDITIONS needs TYPE=<VELOCITY: nodal velocities at the start of a *DYNAMIC step>; "
+       "write *INITIAL CONDITIONS, TYPE=..."},
+      {ic, "job.inp:20: *INITIAL CONDITIONS needs data lines below it: node or node set, dof, velocity, e.g. TIP, 2, "
+           "0.5"},
+      {ic + "1, 2\n",
+       "job.inp:21: *INITIAL CONDITIONS: the velocity (field 3) is missing; write node or node set, dof, velocity"},
+      {ic + "1, 4, 1.\n",
+       "job.inp:21: *INITIAL CONDITIONS: degree of freedom 4 is not supported; solid elements have dofs 1..3 (x, y, z)"},
+      {ic + "1, 1, 1., 2.\n",
+       "job.inp:21: *INITIAL CONDITIONS: field 4 ('2.') is not supported; this line takes at most 3 fields"},
+      {ic + "9, 1, 1.\n" + kStaticStep, "job.inp:21: *INITIAL CONDITIONS: node 9 is not defined"},
+      {"*STEP\n*STATIC\n" + ic + "1, 1, 1.\n*END STEP\n", "job.inp:22: *INITIAL CONDITIONS belongs to the model "
+                                                          "definition"},
+  };
+  for (const auto &[deck, expected] : cases) {
+    const std::string error = errorOf(kCube + kMaterial + deck);
+    EXPECT_EQ(error.substr(0, expected.size()), expected) << error;
+  }
 }

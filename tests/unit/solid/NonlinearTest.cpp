@@ -250,7 +250,8 @@ TEST(NonlinearStatic, NewtonFailureLeavesTheStateUnchanged)
 /// One C3D8 bar element 2 x 0.5 x 0.5 (nu = 0), clamped at x = 0, the end nodes free in x
 /// only, under a suddenly applied end load of 1 shared by the four end nodes: by symmetry a
 /// single-dof oscillator with k = E A / L = 125 and m = rho A L / 3 = 1/3 (consistent mass).
-std::string oscillatorDeck(double alpha, int increments, double dt)
+/// @p endVelocity: the end nodes' initial velocity in x (*INITIAL CONDITIONS), with no load.
+std::string oscillatorDeck(double alpha, int increments, double dt, double endVelocity = 0.0)
 {
   const BoxMesh mesh(ElementType::C3D8, {1, 1, 1}, {2.0, 0.5, 0.5});
   std::ostringstream s;
@@ -265,9 +266,10 @@ std::string oscillatorDeck(double alpha, int increments, double dt)
   for (int n : mesh.nodesWhere([](const Lattice &L) { return L[0] == 2; })) {
     s << n << ",\n";
   }
-  s << "*BOUNDARY\nX0, 1, 3\nEND, 2, 3\n*STEP, INC=" << increments + 1
-    << "\n*DYNAMIC, DIRECT, ALPHA=" << alpha << "\n" << dt << ", " << dt * increments
-    << "\n*CLOAD\nEND, 1, 0.25\n*END STEP\n";
+  s << "*BOUNDARY\nX0, 1, 3\nEND, 2, 3\n";
+  if (endVelocity != 0.0) s << "*INITIAL CONDITIONS, TYPE=VELOCITY\nEND, 1, " << endVelocity << "\n";
+  s << "*STEP, INC=" << increments + 1 << "\n*DYNAMIC, DIRECT, ALPHA=" << alpha << "\n" << dt << ", "
+    << dt * increments << "\n" << (endVelocity != 0.0 ? "" : "*CLOAD\nEND, 1, 0.25\n") << "*END STEP\n";
   return s.str();
 }
 
@@ -302,6 +304,59 @@ TEST(Dynamics, SuddenLoadOvershootsToTwiceTheStaticDisplacement)
       EXPECT_LT(maxU, 0.016 * 1.001) << "alpha " << alpha;
     }
   }
+}
+
+TEST(Dynamics, InitialVelocityGivesTheFreeOscillation)
+{
+  // u(t) = (v0 / w) sin w t with w = sqrt(k / m) = 19.36 rad/s: the first maximum v0 / w at
+  // T / 4 = 0.0811 s. The trapezoidal rule at 1000 increments per period: within 1e-4.
+  const double v0 = 0.1, w = std::sqrt(125.0 * 3.0), dt = 0.2 * M_PI / w / 100.0;
+  const model::Model model = build(oscillatorDeck(0.0, 300, dt, v0));
+  StructureSolver solver(model, 0, nullptr, nullptr);
+  const int tip = model.nodeSets.at("END").nodes.front();
+  EXPECT_DOUBLE_EQ(solver.velocity(tip)(0), v0);
+  EXPECT_DOUBLE_EQ(solver.velocity(tip)(1), 0.0);
+  double maxU = 0.0, atMax = 0.0, worst = 0.0;
+  StepRunner::run(solver, nullptr, [&](const StructureSolver &s, bool) {
+    const double u = s.displacement(tip)(0);
+    if (u > maxU) {
+      maxU = u;
+      atMax = s.stepTime();
+    }
+    worst = std::max(worst, std::abs(u - v0 / w * std::sin(w * s.stepTime())));
+  });
+  EXPECT_NEAR(maxU, v0 / w, 1e-4 * v0 / w);
+  EXPECT_NEAR(atMax, 0.5 * M_PI / w, dt);
+  EXPECT_LT(worst, 1e-3 * v0 / w);
+  // A state carried over (a restart, a later step) keeps its velocities: the deck's are
+  // initial conditions only.
+  StructureSolver continued(model, 0, &solver.state(), nullptr);
+  EXPECT_DOUBLE_EQ(continued.velocity(tip)(0), solver.velocity(tip)(0));
+}
+
+TEST(Dynamics, InitialVelocityErrors)
+{
+  auto errorOf = [](const std::string &deck) {
+    try {
+      const model::Model model = build(deck);
+      StructureSolver solver(model, 0, nullptr, nullptr);
+    } catch (const SolidError &e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  std::string deck = oscillatorDeck(0.0, 10, 0.01, 0.1);
+  const std::string fixed = errorOf(deck.replace(deck.find("END, 1, 0.1"), 11, "END, 2, 0.1"));
+  EXPECT_NE(fixed.find("u_y is fixed by *BOUNDARY, so it cannot move at 1.000e-01; give the velocity only to "
+                       "free nodes"),
+            std::string::npos)
+      << fixed;
+  std::string staticDeck = oscillatorDeck(0.0, 10, 0.01, 0.1);
+  const auto at = staticDeck.find("*DYNAMIC, DIRECT, ALPHA=0");
+  staticDeck.replace(at, 25, "*STATIC");
+  const std::string first = errorOf(staticDeck);
+  EXPECT_NE(first.find("the analysis starts with the *STATIC step at test.inp:"), std::string::npos) << first;
+  EXPECT_NE(first.find("make the first step *DYNAMIC or remove the initial velocities"), std::string::npos) << first;
 }
 
 /// The bar of barDeck under a suddenly applied end load, from rest.

@@ -86,6 +86,28 @@ StructureSolver::StructureSolver(const model::Model &model, std::size_t step,
     _state.acceleration.setZero();
     _state.hasAcceleration = false;
   }
+  if (previous == nullptr) applyInitialVelocities();
+}
+
+void StructureSolver::applyInitialVelocities()
+{
+  const auto &given = _model.initialVelocities;
+  if (given.empty()) return;
+  if (!_dynamic) {
+    throw SolidError(given.front().where,
+                     "*INITIAL CONDITIONS, TYPE=VELOCITY: the analysis starts with the *STATIC step at " +
+                         _step.where.str() + ", which has no velocities; make the first step *DYNAMIC or "
+                                             "remove the initial velocities");
+  }
+  for (const model::InitialVelocity &v : given) {
+    const int dof = _system.dofs().dofOfNode(v.node, v.dof - 1);
+    if (!_free[static_cast<std::size_t>(dof)] && v.value != 0.0) {
+      throw SolidError(v.where, "*INITIAL CONDITIONS, TYPE=VELOCITY: " + _system.dofs().describe(dof) +
+                                    " is fixed by *BOUNDARY, so it cannot move at " + sci(v.value) +
+                                    "; give the velocity only to free nodes");
+    }
+    _state.velocity(dof) = v.value;
+  }
 }
 
 StructureSolver::~StructureSolver() = default;

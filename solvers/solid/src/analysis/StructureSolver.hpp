@@ -124,6 +124,9 @@ public:
 private:
   Eigen::VectorXd externalForceAt(double stepTime, const Eigen::VectorXd &u) const;
   void applyPrescribed(double stepTime, Eigen::VectorXd &u) const;
+  /// The deck's *INITIAL CONDITIONS, TYPE=VELOCITY, at the start of an analysis (not a
+  /// continued state). @throw SolidError for a *STATIC first step or a fixed dof.
+  void applyInitialVelocities();
   void initialAcceleration();
   [[noreturn]] void fail(const std::string &what) const;
 

@@ -61,6 +61,7 @@ void BuildState::apply(const InpBlock &block)
   else if (k == "DENSITY") density(block);
   else if (k == "SOLID SECTION") solidSection(block);
   else if (k == "BOUNDARY") boundary(block);
+  else if (k == "INITIAL CONDITIONS") initialConditions(block);
   else if (k == "STEP") step(block);
   else if (k == "STATIC") incrementation(block, Procedure::Static);
   else if (k == "DYNAMIC") incrementation(block, Procedure::Dynamic);

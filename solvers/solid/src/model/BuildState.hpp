@@ -55,6 +55,7 @@ private:
 
   // StepKeywords.cpp
   void boundary(const inp::InpBlock &block);
+  void initialConditions(const inp::InpBlock &block);
   void step(const inp::InpBlock &block);
   void incrementation(const inp::InpBlock &block, Procedure procedure);
   void frequency(const inp::InpBlock &block);

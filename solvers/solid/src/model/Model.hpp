@@ -26,6 +26,7 @@ struct Model {
   std::map<std::string, Material> materials;
   std::vector<SolidSection> sections;
   std::vector<Boundary> boundaries; ///< *BOUNDARY in the model definition (before any *STEP)
+  std::vector<InitialVelocity> initialVelocities; ///< *INITIAL CONDITIONS, TYPE=VELOCITY
   std::vector<Step> steps;
 };
 

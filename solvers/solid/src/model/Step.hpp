@@ -17,6 +17,15 @@ struct Boundary {
   SourceLine where;
 };
 
+/// *INITIAL CONDITIONS, TYPE=VELOCITY, expanded to one entry per node: the velocity of
+/// degree of freedom @c dof (1..3 = x, y, z) at the start of the analysis.
+struct InitialVelocity {
+  int node = 0;
+  int dof = 1;
+  double value = 0.0;
+  SourceLine where;
+};
+
 /// *CLOAD, expanded to one entry per node.
 struct ConcentratedLoad {
   int node = 0;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
-// BuildState: *BOUNDARY, *STEP, *STATIC, *DYNAMIC, *FREQUENCY, *DLOAD, *CLOAD,
+// BuildState: *BOUNDARY, *INITIAL CONDITIONS, *STEP, *STATIC, *DYNAMIC, *FREQUENCY, *DLOAD, *CLOAD,
 // *NODE FILE, *NODE PRINT, *EL FILE, *RESTART, *END STEP.
 #include "inp/InpField.hpp"
 #include "inp/Suggest.hpp"
@@ -44,6 +44,23 @@ void BuildState::boundary(const InpBlock &block)
     const double value = inp::optionalDouble(block, r, 3, "displacement").value_or(0.0);
     for (int n : nodes)
       for (int dof = first; dof <= last; ++dof) target.push_back(Boundary{n, dof, value, r.where});
+  }
+}
+
+void BuildState::initialConditions(const InpBlock &block)
+{
+  if (block.records.empty())
+    throw SolidError(block.where, block.title() + " needs data lines below it: node or node set, dof, velocity, "
+                                                  "e.g. TIP, 2, 0.5");
+  for (const auto &r : block.records) {
+    requireAtMostFields(block, r, 3);
+    const auto nodes = nodesOf(block, r, 0);
+    const int dof = requireDof(block, r, 1, "degree of freedom");
+    if (r.fields.size() < 3 || r.fields[2].empty())
+      throw SolidError(r.where, block.title() + ": the velocity (field 3) is missing; write node or node set, "
+                                                "dof, velocity");
+    const double value = inp::requireDouble(block, r, 2, "velocity");
+    for (int n : nodes) _model.initialVelocities.push_back(InitialVelocity{n, dof, value, r.where});
   }
 }
 
