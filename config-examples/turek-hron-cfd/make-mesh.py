@@ -106,6 +106,8 @@ def main():
     if shutil.which("gmsh") is None:
         sys.exit("make-mesh.py: needs the gmsh command (4.x) on PATH")
     out = a.output or f"turek-hron-cfd-{a.level}.msh"
+    if os.path.dirname(out):
+        os.makedirs(os.path.dirname(out), exist_ok=True)  # e.g. the fsi3 case's runs/, not in a clone
 
     # 2. gmsh on the .geo with the level's counts
     cmd = ["gmsh", "-3", "-format", "msh22", "-v", "2", GEO, "-o", out]
