@@ -324,6 +324,57 @@ TEST(PimpleSolver, RestoredStateRepeatsTheStepsBitForBit)
   EXPECT_EQ(solver.mesh().points(), x1);
 }
 
+TEST(PimpleSolver, RestoreCopiesTheSavedGeometryAsARecomputeWouldGiveIt)
+{
+  // saveState() of a moved mesh keeps its geometry, and restoreState() copies it back
+  // instead of computing it from the points (once per coupling iteration); a state without
+  // it (as read from a restart file) recomputes. Both give the same mesh to the bit.
+  mesh::PolyMesh mesh = box2d(12, 6, 2.0, 1.0, 0.1);
+  const std::vector<Eigen::Vector3d> original = mesh.points();
+  config::CaseConfig c = poiseuilleCase(mesh, 1.0);
+  c.schemes.gradient = config::SchemesConfig::Gradient::LeastSquares;
+  PimpleSolver solver(c, std::move(mesh));
+  auto step = [&] {
+    solver.preSolve(0.01);
+    solver.movePoints(deformed(original, 2.0, 1.0, solver.time()));
+    solver.solve();
+    solver.postSolve();
+  };
+  step();
+  step();
+  const FlowState saved = solver.saveState();
+  ASSERT_NE(saved.geometry, nullptr);
+  EXPECT_EQ(saved.geometry->mesh.points, saved.points);
+  const mesh::PolyMesh atSave = solver.mesh();
+  const std::vector<double> weights = solver.geometry().weights();
+  const std::vector<double> deltas = solver.geometry().deltaCoeffs();
+  const std::vector<Eigen::Vector3d> corrections = solver.geometry().correctionVectors();
+  FlowState bare = saved;
+  bare.geometry.reset();
+  std::vector<std::vector<double>> pressures;
+  for (const FlowState *s : std::vector<const FlowState *>{&saved, &bare}) {
+    step();
+    solver.restoreState(*s);
+    EXPECT_EQ(solver.mesh().points(), atSave.points());
+    EXPECT_EQ(solver.mesh().faceAreas(), atSave.faceAreas());
+    EXPECT_EQ(solver.mesh().faceCentres(), atSave.faceCentres());
+    EXPECT_EQ(solver.mesh().cellCentres(), atSave.cellCentres());
+    EXPECT_EQ(solver.mesh().cellVolumes(), atSave.cellVolumes());
+    EXPECT_EQ(solver.geometry().weights(), weights);
+    EXPECT_EQ(solver.geometry().deltaCoeffs(), deltas);
+    EXPECT_EQ(solver.geometry().correctionVectors(), corrections);
+    step();
+    pressures.push_back(solver.pressure().cells());
+  }
+  EXPECT_EQ(pressures[0], pressures[1]); // the least-squares vectors too
+  // A snapshot of other points is not used: the mesh is recomputed from the state's points.
+  FlowState stale = saved;
+  stale.points = original;
+  solver.restoreState(stale);
+  EXPECT_EQ(solver.mesh().points(), original);
+  EXPECT_EQ(solver.mesh().cellVolumes(), mesh::PolyMesh(box2d(12, 6, 2.0, 1.0, 0.1)).cellVolumes());
+}
+
 TEST(PimpleSolver, AFreshSolverRestoredFromAStateRepeatsTheStepsBitForBit)
 {
   // What a restart does: a new solver on the mesh as read gets the state of another one

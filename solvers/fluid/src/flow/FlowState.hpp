@@ -1,13 +1,25 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #pragma once
 
+#include "fv/FvGeometry.hpp"
+#include "fv/Gradient.hpp"
+#include "mesh/PolyMesh.hpp"
 #include "motion/LaplacianMotion.hpp"
 
 #include <Eigen/Core>
 
+#include <memory>
 #include <vector>
 
 namespace couplet::fluid::flow {
+
+/// The geometry of a moved mesh at its points: restoreState() copies it back instead of
+/// computing it again (a checkpoint restore, every coupling iteration of a moving mesh).
+struct MovedGeometry {
+  mesh::PolyMesh::Snapshot mesh;
+  fv::FvGeometry::Snapshot fv;
+  fv::GradientScheme::Snapshot gradient;
+};
 
 /// Everything a time step of the incompressible solver depends on, for saveState /
 /// restoreState (implicit coupling repeats a time window from here) and restarts: the
@@ -30,6 +42,9 @@ struct FlowState {
   std::vector<double> meshPhi;
   bool moving = false;                    ///< the mesh has moved since the start
   motion::LaplacianMotion::State motion; ///< the mesh-motion solver's state (if any)
+  /// saveState() of a moved mesh: its geometry at `points` (shared by copies; not in restart
+  /// files, which recompute it).
+  std::shared_ptr<const MovedGeometry> geometry;
 };
 
 /// Residuals and numbers of one time step, for the progress line.

@@ -515,6 +515,9 @@ FlowState PimpleSolver::saveState() const
   s.moving = _moving;
   if (_motion)
     s.motion = _motion->saveState();
+  if (_moving)
+    s.geometry = std::make_shared<const MovedGeometry>(
+        MovedGeometry{_mesh.snapshot(), _geometry.snapshot(), _gradScheme.snapshot()});
   return s;
 }
 
@@ -525,9 +528,15 @@ void PimpleSolver::restoreState(const FlowState &s)
                      std::to_string(s.points.size()) + " points; this mesh has " +
                      std::to_string(_u.cells().size()) + " and " + std::to_string(_mesh.points().size()) + ")");
   if (s.points != _mesh.points()) {
-    _mesh.movePoints(s.points);
-    _geometry.update();
-    _gradScheme.update();
+    if (s.geometry && s.geometry->mesh.points == s.points) {
+      _mesh.restore(s.geometry->mesh);
+      _geometry.restore(s.geometry->fv);
+      _gradScheme.restore(s.geometry->gradient);
+    } else {
+      _mesh.movePoints(s.points);
+      _geometry.update();
+      _gradScheme.update();
+    }
   }
   _time = s.time;
   _dt = s.dt;

@@ -46,6 +46,16 @@ FvGeometry::FvGeometry(const mesh::PolyMesh &mesh)
   update();
 }
 
+FvGeometry::Snapshot FvGeometry::snapshot() const { return _v; }
+
+void FvGeometry::restore(const Snapshot &s)
+{
+  if (s.magSf.size() != _v.magSf.size())
+    throw FluidError("FvGeometry::restore: the snapshot has " + std::to_string(s.magSf.size()) +
+                     " faces, the mesh " + std::to_string(_v.magSf.size()));
+  _v = s;
+}
+
 void FvGeometry::update()
 {
   const std::size_t nFaces = static_cast<std::size_t>(_mesh.faceCount());
@@ -55,14 +65,14 @@ void FvGeometry::update()
   const auto &cc = _mesh.cellCentres();
   const auto &own = _mesh.owner();
   const auto &nei = _mesh.neighbour();
-  _magSf.resize(nFaces);
-  _normals.resize(nFaces);
-  _weights.assign(nFaces, 1.0);
-  _deltaCoeffs.resize(nFaces);
-  _correction.assign(nFaces, Eigen::Vector3d::Zero());
+  _v.magSf.resize(nFaces);
+  _v.normals.resize(nFaces);
+  _v.weights.assign(nFaces, 1.0);
+  _v.deltaCoeffs.resize(nFaces);
+  _v.correction.assign(nFaces, Eigen::Vector3d::Zero());
   for (std::size_t f = 0; f < nFaces; ++f) {
-    _magSf[f] = sf[f].norm();
-    _normals[f] = sf[f] / _magSf[f];
+    _v.magSf[f] = sf[f].norm();
+    _v.normals[f] = sf[f] / _v.magSf[f];
   }
   for (int f = 0; f < nInternal; ++f) {
     const std::size_t i = static_cast<std::size_t>(f);
@@ -70,22 +80,22 @@ void FvGeometry::update()
     const Eigen::Vector3d &cN = cc[static_cast<std::size_t>(nei[i])];
     const double nfO = std::abs(sf[i].dot(cf[i] - cP));
     const double nfN = std::abs(sf[i].dot(cN - cf[i]));
-    _weights[i] = nfN / (nfO + nfN);
+    _v.weights[i] = nfN / (nfO + nfN);
     const Eigen::Vector3d d = cN - cP;
-    const double coeff = 1.0 / std::max(_normals[i].dot(d), 0.05 * d.norm());
-    _deltaCoeffs[i] = coeff;
-    _correction[i] = _normals[i] - d * coeff;
+    const double coeff = 1.0 / std::max(_v.normals[i].dot(d), 0.05 * d.norm());
+    _v.deltaCoeffs[i] = coeff;
+    _v.correction[i] = _v.normals[i] - d * coeff;
   }
   double largestCorrection = 0.0;
   for (int f = 0; f < nInternal; ++f)
-    largestCorrection = std::max(largestCorrection, _correction[static_cast<std::size_t>(f)].norm());
-  _orthogonal = largestCorrection < 1e-10;
+    largestCorrection = std::max(largestCorrection, _v.correction[static_cast<std::size_t>(f)].norm());
+  _v.orthogonal = largestCorrection < 1e-10;
   double volume = 0.0, emptyArea = 0.0;
   for (std::size_t f = static_cast<std::size_t>(nInternal); f < nFaces; ++f) {
-    const double dn = _normals[f].dot(cf[f] - cc[static_cast<std::size_t>(own[f])]);
-    _deltaCoeffs[f] = 1.0 / dn;
+    const double dn = _v.normals[f].dot(cf[f] - cc[static_cast<std::size_t>(own[f])]);
+    _v.deltaCoeffs[f] = 1.0 / dn;
     if (!_activePatch[static_cast<std::size_t>(_patchOfFace[f - static_cast<std::size_t>(nInternal)])])
-      emptyArea += _magSf[f];
+      emptyArea += _v.magSf[f];
   }
   // The depth of the mesh as constructed: in-plane motion keeps it, and recomputing it
   // would change it at round-off with every step (and a restarted run's forces with it).

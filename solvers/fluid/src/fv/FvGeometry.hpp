@@ -26,6 +26,16 @@ public:
   explicit FvGeometry(const mesh::PolyMesh &mesh);
   void update();
 
+  /// The values update() computes, to go back to without recomputing.
+  struct Snapshot {
+    std::vector<double> magSf, weights, deltaCoeffs;
+    std::vector<Eigen::Vector3d> normals, correction;
+    bool orthogonal = false;
+  };
+  Snapshot snapshot() const;
+  /// Back to @p s, which snapshot() took of this mesh's geometry as it is now.
+  void restore(const Snapshot &s);
+
   const mesh::PolyMesh &mesh() const { return _mesh; }
   /// The matrix addressing of the mesh (owner/neighbour of the internal faces).
   const std::shared_ptr<const linalg::LduAddressing> &addressing() const { return _addressing; }
@@ -33,14 +43,14 @@ public:
   int faceCount() const { return _mesh.faceCount(); }
   int internalFaceCount() const { return _mesh.internalFaceCount(); }
 
-  const std::vector<double> &magSf() const { return _magSf; }
-  const std::vector<Eigen::Vector3d> &unitNormals() const { return _normals; }
-  const std::vector<double> &weights() const { return _weights; }
-  const std::vector<double> &deltaCoeffs() const { return _deltaCoeffs; }
-  const std::vector<Eigen::Vector3d> &correctionVectors() const { return _correction; }
+  const std::vector<double> &magSf() const { return _v.magSf; }
+  const std::vector<Eigen::Vector3d> &unitNormals() const { return _v.normals; }
+  const std::vector<double> &weights() const { return _v.weights; }
+  const std::vector<double> &deltaCoeffs() const { return _v.deltaCoeffs; }
+  const std::vector<Eigen::Vector3d> &correctionVectors() const { return _v.correction; }
   /// True when every internal face is orthogonal to the line between its cell centres (all
   /// correction vectors zero to round-off): non-orthogonal corrections can be skipped.
-  bool orthogonal() const { return _orthogonal; }
+  bool orthogonal() const { return _v.orthogonal; }
 
   /// The patch of each boundary face (index f - internalFaceCount()).
   int patchOfBoundaryFace(int b) const { return _patchOfFace[static_cast<std::size_t>(b)]; }
@@ -56,16 +66,11 @@ public:
 private:
   const mesh::PolyMesh &_mesh;
   std::shared_ptr<const linalg::LduAddressing> _addressing;
-  std::vector<double> _magSf;
-  std::vector<Eigen::Vector3d> _normals;
-  std::vector<double> _weights;
-  std::vector<double> _deltaCoeffs;
-  std::vector<Eigen::Vector3d> _correction;
+  Snapshot _v; ///< magSf, normals, weights, deltaCoeffs, correction vectors, orthogonal
   std::vector<int> _patchOfFace;
   std::vector<bool> _activePatch;
   Eigen::Vector3i _solved = Eigen::Vector3i::Ones();
   double _depth = 0.0;
-  bool _orthogonal = false;
 };
 
 } // namespace couplet::fluid::fv

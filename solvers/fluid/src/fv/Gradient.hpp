@@ -40,6 +40,16 @@ public:
   GradientScheme(const FvGeometry &geometry, Method method, double limiter = 0.0);
   /// Recomputes the least-squares vectors after the mesh moved.
   void update();
+  /// The least-squares vectors (empty for Gauss), to go back to without recomputing.
+  struct Snapshot {
+    std::vector<Eigen::Vector3d> ownLs, neiLs;
+  };
+  Snapshot snapshot() const { return Snapshot{_ownLs, _neiLs}; }
+  void restore(const Snapshot &s)
+  {
+    _ownLs = s.ownLs;
+    _neiLs = s.neiLs;
+  }
 
   template <class T>
   void cellGradient(const field::VolField<T> &psi, std::vector<Gradient<T>> &grad) const;

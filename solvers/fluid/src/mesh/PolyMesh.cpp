@@ -50,6 +50,25 @@ void PolyMesh::movePoints(std::vector<Eigen::Vector3d> points)
   }
 }
 
+PolyMesh::Snapshot PolyMesh::snapshot() const
+{
+  return Snapshot{_points, _faceCentres, _faceAreas, _cellCentres, _cellVolumes};
+}
+
+void PolyMesh::restore(const Snapshot &s)
+{
+  if (s.points.size() != _points.size() || s.faceCentres.size() != _faceCentres.size() ||
+      s.cellVolumes.size() != _cellVolumes.size())
+    throw FluidError(_source + ": restore() got the snapshot of another mesh (" + std::to_string(s.points.size()) +
+                     " points, " + std::to_string(s.cellVolumes.size()) + " cells; this mesh has " +
+                     std::to_string(_points.size()) + " and " + std::to_string(_cellVolumes.size()) + ")");
+  _points = s.points;
+  _faceCentres = s.faceCentres;
+  _faceAreas = s.faceAreas;
+  _cellCentres = s.cellCentres;
+  _cellVolumes = s.cellVolumes;
+}
+
 void PolyMesh::computeGeometry()
 {
   // Computed aside and committed only when valid, so that a failed check changes nothing.

@@ -81,6 +81,16 @@ public:
   ///         volume) or a face collapses, naming it; the mesh is then left unchanged.
   void movePoints(std::vector<Eigen::Vector3d> points);
 
+  /// The points and the geometry computed from them, to go back to without recomputing.
+  struct Snapshot {
+    std::vector<Eigen::Vector3d> points, faceCentres, faceAreas, cellCentres;
+    std::vector<double> cellVolumes;
+  };
+  Snapshot snapshot() const;
+  /// Back to the points and geometry of @p s, which snapshot() of this mesh took.
+  /// @throws FluidError when its sizes are not this mesh's.
+  void restore(const Snapshot &s);
+
 private:
   void computeGeometry();
 
