@@ -701,7 +701,9 @@ class Case:
         log = p and os.path.join(p.cwd, f"couplet-{p.name}-iterations.log")
         if run.info["implicit"] and log and os.path.isfile(log):
             window, its = read_columns(log, "TimeWindow", "Iterations")
-            later = [i for w, i in zip(window, its) if w > 1] or its
+            # The first window of the coupling (1, or T / dt + 1 after a flow alone to T) starts
+            # without history: left out of the mean.
+            later = [i for w, i in zip(window, its) if window and w > window[0]] or its
             if its:
                 text += (f", {len(its)} windows, iterations per window mean {sum(later) / len(later):.3g} "
                          f"max {max(later):.0f}" + (" (after the first window)" if len(its) > 1 else ""))

@@ -226,6 +226,21 @@ class RunTest(unittest.TestCase):
         self.assertEqual(progress.residual, 1.36477860e-17)  # the last iteration of window 10
         self.assertRegex(progress.line(4.0), r"^window 10/10  t 1  iterations 3  residual 1\.4e-17  ")
 
+    def test_timings_leave_out_the_first_window_of_the_coupling(self):
+        # A coupling that starts at window 4001 (after the flow alone to t = 2 s at dt
+        # 0.0005): the mean and max are of the windows after 4001, which had no history.
+        with tempfile.TemporaryDirectory() as d:
+            case = cc.Case(os.path.join(d, "run"))
+            case.participant("SolverTwo", "couplet-solverdummy")
+            with open(os.path.join(d, "couplet-SolverTwo-iterations.log"), "w") as f:
+                f.write("  TimeWindow  TotalIterations  Iterations  Convergence\n")
+                for w, i in ((4001, 50), (4002, 8), (4003, 4), (4004, 6)):
+                    f.write(f"  {w}  0  {i}  1\n")
+            info = dict(cp.read_coupling_config(EXAMPLE), implicit=True, second="SolverTwo")
+            run = cc.Run(case, False, EXAMPLE, info, 12.0)
+            text = case._timings(run, cc._Progress(info, case.participants[0], tty=False))
+        self.assertIn("4 windows, iterations per window mean 6 max 8 (after the first window)", text)
+
     def test_explicit_progress_from_the_console_log(self):
         line = ("(couplet Solid:0) INFO [coupling::CouplingScheme] time window 12 of 500 done, "
                 "t = 0.12, 0.5 s, about 244 s left")
