@@ -334,6 +334,40 @@ TEST(Dynamics, InitialVelocityGivesTheFreeOscillation)
   EXPECT_DOUBLE_EQ(continued.velocity(tip)(0), solver.velocity(tip)(0));
 }
 
+TEST(Dynamics, HhtAlphaDampsWhatTheIncrementCannotResolve)
+{
+  // The oscillator at w dt = 20: the increment is far too long for the mode, as the 2 dt
+  // sawtooth of a coupled flap's acceleration is for the structure (turek-hron-fsi3 README).
+  // The trapezoidal rule (alpha 0) keeps its energy 1/2 m v^2 + 1/2 k u^2 for ever; HHT
+  // alpha -0.05 takes it down by about ((1 + alpha) / (1 - alpha))^2 = 0.82 per increment
+  // (9.4e-5 after the 50).
+  const double v0 = 0.1, k = 125.0, m = 1.0 / 3.0, w = std::sqrt(k / m), dt = 20.0 / w;
+  const int increments = 50;
+  for (double alpha : {0.0, -0.05}) {
+    const model::Model model = build(oscillatorDeck(alpha, increments, dt, v0));
+    StructureSolver solver(model, 0, nullptr, nullptr);
+    const int tip = model.nodeSets.at("END").nodes.front();
+    auto energy = [&](const StructureSolver &s) {
+      const double u = s.displacement(tip)(0), v = s.velocity(tip)(0);
+      return 0.5 * m * v * v + 0.5 * k * u * u;
+    };
+    const double e0 = energy(solver);
+    double last = e0;
+    int count = 0;
+    StepRunner::run(solver, nullptr, [&](const StructureSolver &s, bool) {
+      last = energy(s);
+      ++count;
+    });
+    ASSERT_EQ(count, increments) << "alpha " << alpha;
+    if (alpha == 0.0) {
+      EXPECT_NEAR(last / e0, 1.0, 1e-9);
+    } else {
+      EXPECT_LT(last / e0, 1e-3) << "alpha " << alpha;
+      EXPECT_GT(last / e0, 1e-7) << "alpha " << alpha; // (0.905^2)^50 = 5e-5: damped, not zeroed
+    }
+  }
+}
+
 TEST(Dynamics, InitialVelocityErrors)
 {
   auto errorOf = [](const std::string &deck) {
