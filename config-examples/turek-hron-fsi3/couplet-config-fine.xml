@@ -47,9 +47,10 @@
     <max-time value="7.0" />
     <time-window-size value="0.0005" />
     <max-iterations value="50" />
-    <!-- The first guess of each window extrapolated from the last two (a Couplet extension):
-         28 % fewer iterations in the start-up at this window size (README). -->
-    <extrapolation-order value="1" />
+    <!-- The first guess of each window extrapolated from the last three (a Couplet extension):
+         with the flap's ALPHA=-0.05 the windows follow each other smoothly, and the quadratic
+         guess saves iterations (README). -->
+    <extrapolation-order value="2" />
     <exchange data="Force" mesh="Solid-Mesh" from="Fluid" to="Solid" />
     <exchange data="Displacement" mesh="Solid-Mesh" from="Solid" to="Fluid" />
     <relative-convergence-measure data="Force" mesh="Solid-Mesh" limit="1e-3" />
@@ -59,9 +60,11 @@
       <data name="Force" mesh="Solid-Mesh" />
       <preconditioner type="residual-sum" />
       <initial-relaxation value="0.1" />
-      <!-- 200 columns, 20 windows: at this window the iterations per window are 6-9, so 50
-           columns kept only the last 5 windows (9.3 iterations per window just after the
-           release at 2 s; 6.0 with 200 / 20 in the windows after; README). -->
+      <!-- 200 columns from 20 windows: 50 columns kept only the last 5 windows (9.3 iterations
+           per window just after the release at 2 s). 800 columns from 80 windows take fewer
+           iterations while the swing is small (3.8 per window), but stall once it is large
+           (50 iterations in a window at u_y(A) 19 mm, t = 2.94 s): the windows of an earlier
+           phase of the swing no longer fit (README). -->
       <max-used-iterations value="200" />
       <time-windows-reused value="20" />
       <filter type="QR2" limit="1e-3" />
