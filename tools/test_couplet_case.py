@@ -248,5 +248,29 @@ class RunTest(unittest.TestCase):
         self.assertEqual(m.groups(), ("12", "500", "0.12"))
 
 
+class Fsi3ReportTest(unittest.TestCase):
+    """turek-hron-fsi3's last-period statistics (config-examples/turek-hron-fsi3/fsi3_case.py)."""
+
+    def test_two_unequal_drag_cycles_are_measured_over_the_whole_period(self):
+        # An asymmetric swing: the drag's two cycles per period differ, 25 cos 2wt + 3 cos wt:
+        # over a whole period max 28 and min -25.045, so the amplitude 26.52 wherever the
+        # history ends; the last cycle alone gives 26.52 or 23.52 by which comes last.
+        sys.path.insert(0, os.path.join(HERE, "..", "config-examples", "turek-hron-fsi3"))
+        import fsi3_case  # noqa: E402
+        f, w = 5.5, 2 * math.pi * 5.5
+        for end in (3.0 - 0.25 / f, 3.0 + 0.25 / f):  # the last cycle: the larger, the smaller
+            t = [i * 1e-4 for i in range(int(end / 1e-4) + 1)]
+            series = {"u_y(A)": (t, [1.5e-3 + 0.035 * math.sin(w * x) for x in t]),
+                      "u_x(A)": (t, [-2.9e-3 + 2.7e-3 * math.cos(2 * w * x) for x in t]),
+                      "drag": (t, [460.0 + 25.0 * math.cos(2 * w * x) + 3.0 * math.cos(w * x) for x in t]),
+                      "lift": (t, [2.5 + 154.0 * math.sin(w * x) for x in t])}
+            run = RunTest.run_object(self)
+            tolerances = {("drag", "amplitude"): 1.0, ("u_y(A)", "frequency"): 1.0}
+            fsi3_case.full_report(run, series, tolerances, None)
+            rows = {r["name"]: r["value"] for r in run.rows}
+            self.assertAlmostEqual(rows["drag amplitude"], 26.52, delta=0.02, msg=f"end {end}")
+            self.assertAlmostEqual(rows["u_y(A) frequency"], f, delta=0.005 * f, msg=f"end {end}")
+
+
 if __name__ == "__main__":
     unittest.main()

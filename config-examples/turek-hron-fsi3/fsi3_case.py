@@ -65,9 +65,14 @@ def full_report(run, series, tolerances, stored):
     lines = ["Turek-Hron FSI3, last period (mean +- amplitude [frequency]):"]
     own = read_stored(run, stored) if stored else {}
     t, uy = series["u_y(A)"]
-    period = run.period(t, uy, last_n=2, method="crossings")   # of u_y(A) and lift; u_x and drag: half
+    period = run.period(t, uy, last_n=2, method="crossings")
     for name, (t, y) in series.items():
-        mean, amplitude, f = run.last_period(t, y, period if name in ("u_y(A)", "lift") else 0.5 * period)
+        # Mean and amplitude over the whole last period of the swing, for all four: u_x and drag
+        # oscillate twice per period, but the swing is not quite symmetric (u_y's mean is not 0),
+        # so their two cycles differ and one of them alone would decide by which comes last
+        # (README, "Fine"). Their frequency is that of their own cycles (half the period).
+        mean, amplitude, _ = run.last_period(t, y, period)
+        _, _, f = run.last_period(t, y, period if name in ("u_y(A)", "lift") else 0.5 * period)
         scale, unit = (1e3, "mm") if name.startswith("u_") else (1.0, "N/m")
         ref = FEATFLOW[name]
         lines.append(f"  {name:7s} {scale * mean:9.4g} +- {scale * amplitude:8.4g} [{f:6.4g} Hz]   Featflow "
