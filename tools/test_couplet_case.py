@@ -195,10 +195,15 @@ class ConfigTest(unittest.TestCase):
                        "</coupling-scheme:serial-explicit></c>", 1.0)
 
 
+def run_object(quick=False):
+    """A Run of the test data's case folder, with the solver dummies' coupling config."""
+    case = cc.Case(os.path.join(DATA, "run"))
+    return cc.Run(case, quick, EXAMPLE, cp.read_coupling_config(EXAMPLE), 1.0)
+
+
 class RunTest(unittest.TestCase):
     def run_object(self, quick=False):
-        case = cc.Case(os.path.join(DATA, "run"))
-        return cc.Run(case, quick, EXAMPLE, cp.read_coupling_config(EXAMPLE), 1.0)
+        return run_object(quick)
 
     def test_compare_relative_absolute_and_when(self):
         run = self.run_object(quick=True)
@@ -264,7 +269,7 @@ class Fsi3ReportTest(unittest.TestCase):
                       "u_x(A)": (t, [-2.9e-3 + 2.7e-3 * math.cos(2 * w * x) for x in t]),
                       "drag": (t, [460.0 + 25.0 * math.cos(2 * w * x) + 3.0 * math.cos(w * x) for x in t]),
                       "lift": (t, [2.5 + 154.0 * math.sin(w * x) for x in t])}
-            run = RunTest.run_object(self)
+            run = run_object()
             tolerances = {("drag", "amplitude"): 1.0, ("u_y(A)", "frequency"): 1.0}
             fsi3_case.full_report(run, series, tolerances, None)
             rows = {r["name"]: r["value"] for r in run.rows}
