@@ -387,16 +387,10 @@ class Case:
             wall = self._record_part(args, info, wall)
         full_end = self.quick_max_time if args.quick else read_coupling_config(self.config)["max_time"]
         if code == 0 and args.max_time is not None and full_end is not None and args.max_time < full_end * (1 - 1e-9):
-            # A part of a long run: its results are judged once the run has reached its end.
-            lines = ["", self._timings(Run(self, False, config, info, wall), progress)]
-            for p in self.participants:
-                block = _time_breakdown(p.log)
-                if block:
-                    lines += [f"{p.name} ({os.path.relpath(p.log, self.dir)}):"] + block
-            print("\n".join(lines))
-            self.summary += lines
-            code = self._finish(0, f"run: part done, t = {args.max_time:g} s of {full_end:g} s; continue with "
-                                   f"--restart [--max-time T] (the comparison comes at t = {full_end:g} s)")
+            # A part of a long run: the comparison so far is shown, and judged once the run has
+            # reached its end.
+            code = self._report(Run(self, args.quick, config, info, wall), progress,
+                                part=(f"t = {args.max_time:g} s of {full_end:g} s", full_end))
         elif code == 0:
             code = self._report(Run(self, args.quick, config, info, wall), progress)
         if config != self.config and not args.keep and code == 0:
@@ -664,20 +658,27 @@ class Case:
         return self._finish(1, f"run: {text}"), progress
 
     # -------------------------------------------------------------------- report
-    def _report(self, run, progress):
+    def _report(self, run, progress, part=None):
+        """The report, the comparison table and the timings. part: (where, end) for a part of
+        a long run, whose comparison so far is shown but not judged (exit code 0; a report that
+        cannot be made yet, e.g. before the first period, is a note)."""
         lines = []
         code, message = 0, None
         if self.report:
             try:
                 self.report(run)
             except Exception as e:  # the report's own mistake or missing output: still a result
-                import traceback
-                sys.stdout.flush()
-                traceback.print_exc()
-                sys.stderr.flush()
-                code, message = 1, f"run: the report failed: {type(e).__name__}: {e}"
+                if part:
+                    lines += ["", f"(no comparison at {part[0]} yet: {type(e).__name__}: {e})"]
+                else:
+                    import traceback
+                    sys.stdout.flush()
+                    traceback.print_exc()
+                    sys.stderr.flush()
+                    code, message = 1, f"run: the report failed: {type(e).__name__}: {e}"
         if run.rows:
-            lines += ["", "comparison:"] + ["  " + l for l in run.table()]
+            title = f"comparison so far ({part[0]}; judged at the end):" if part else "comparison:"
+            lines += ["", title] + ["  " + l for l in run.table()]
         if run.skipped:
             lines.append(f"  ({run.skipped} comparison{'s' if run.skipped > 1 else ''} for the {'full' if run.quick else 'quick'} run only, skipped)")
         lines += ["", self._timings(run, progress)]
@@ -687,6 +688,9 @@ class Case:
                 lines += [f"{p.name} ({os.path.relpath(p.log, self.dir)}):"] + block
         print("\n".join(lines))
         self.summary += run.notes + lines
+        if part:
+            return self._finish(0, f"run: part done, {part[0]}; continue with --restart [--max-time T] "
+                                   f"(the comparison is judged at t = {part[1]:g} s)")
         failed = [r["name"] for r in run.rows if not r["ok"]]
         if message is None and failed:
             code, message = 1, (f"run: FAILED: {len(failed)} of {len(run.rows)} comparisons out of "

@@ -246,6 +246,37 @@ class RunTest(unittest.TestCase):
             text = case._timings(run, cc._Progress(info, case.participants[0], tty=False))
         self.assertIn("4 windows, iterations per window mean 6 max 8 (after the first window)", text)
 
+    def test_a_part_shows_the_comparison_so_far_without_judging_it(self):
+        # run --max-time T below the config's end: the report runs, its table is printed as
+        # "so far", a failing row or a report that cannot be made yet does not fail the part.
+        for fails in (False, True):
+            with tempfile.TemporaryDirectory() as d:
+                case = cc.Case(os.path.join(d, "run"))
+                case.participant("SolverTwo", "couplet-solverdummy")
+
+                def report(run, fails=fails):
+                    if fails:
+                        raise ValueError("fewer than two periods")
+                    run.compare("amplitude", 1.5, 1.0, tolerance=0.1)
+
+                case.report, case.summary = report, ["case run (full run)"]
+                info = dict(cp.read_coupling_config(EXAMPLE), implicit=False)
+                run = cc.Run(case, False, EXAMPLE, info, 12.0)
+                progress = cc._Progress(info, case.participants[0], tty=False)
+                code = case._report(run, progress, part=("t = 0.4 s of 1 s", 1.0))
+                with open(os.path.join(d, "run-summary.txt")) as f:
+                    summary = f.read()
+                # the same report at the end of the run
+                judged = None if fails else case._report(cc.Run(case, False, EXAMPLE, info, 12.0), progress)
+            self.assertEqual(code, 0)
+            self.assertIn("run: part done, t = 0.4 s of 1 s; continue with --restart", summary)
+            if fails:
+                self.assertIn("(no comparison at t = 0.4 s of 1 s yet: ValueError: fewer than two periods)", summary)
+            else:
+                self.assertIn("comparison so far (t = 0.4 s of 1 s; judged at the end):", summary)
+                self.assertRegex(summary, r"amplitude\s+1\.5\s+1\s+\+50 %\s+10 %\s+FAIL")
+                self.assertEqual(judged, 1)  # there the failing row fails the run
+
     def test_explicit_progress_from_the_console_log(self):
         line = ("(couplet Solid:0) INFO [coupling::CouplingScheme] time window 12 of 500 done, "
                 "t = 0.12, 0.5 s, about 244 s left")
