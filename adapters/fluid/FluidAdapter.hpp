@@ -25,6 +25,9 @@ public:
   double timeStep() const override;
   double time() const override;
   bool restarted() const override;
+  std::string restartFile() const override { return _run.restartPath().string(); }
+  int restartsWritten() const override { return _run.restartsWritten(); }
+  std::string restartSource() const override { return _run.restartSource().string(); }
   void defineMeshes(Participant &participant) override;
   void writeData(Participant &participant) override;
   void readData(const Participant &participant, double relativeTime) override;

@@ -32,6 +32,9 @@ public:
   double time() const override;
   bool restarted() const override { return _job.restartTime().has_value(); }
   bool startsLater() const override { return _job.startTime().has_value(); }
+  std::string restartFile() const override { return _job.restartPath().string(); }
+  int restartsWritten() const override { return _job.restartsWritten(); }
+  std::string restartSource() const override { return _job.restartSource().string(); }
   void defineMeshes(Participant &participant) override;
   void writeData(Participant &participant) override;
   void readData(const Participant &participant, double relativeTime) override;

@@ -103,6 +103,24 @@ public:
   /// @pre before initialize(); a fixed <time-window-size value="..."/>
   void setStartTime(double time);
 
+  /// Couplet extension, for restarts: writes the coupling history the next windows build
+  /// on to @p path: the window-end values the first guess is extrapolated from, and the
+  /// quasi-Newton columns kept for reuse with their preconditioner weights (IQN-IMVJ: its
+  /// multi-vector Jacobian is not kept; it starts anew). An adapter writes it next to each
+  /// restart file of its solver, at the end of the same window.
+  /// @pre initialize() was called; at the end of a time window (isTimeWindowComplete())
+  ///      or before the first; the file is replaced atomically
+  void writeCouplingState(std::string_view path) const;
+  /// Couplet extension: a restarted run continues the coupling history of the earlier run
+  /// from @p path (writeCouplingState() at the restart time), so that its first windows
+  /// iterate as in the run through: without it, the first window starts from the restart
+  /// state held still (a jump in velocity for a moving interface) and the acceleration
+  /// without columns. initialize() checks that the history fits this run's configuration
+  /// (the data extrapolated, the acceleration's kind and size).
+  /// @pre after setStartTime(), before initialize(); @throws couplet::Error if the file is
+  ///      not the state of this participant at that time
+  void readCouplingState(std::string_view path);
+
   /// Couplet extension: where this participant's time in the library went so far (also
   /// after finalize(), which logs it).
   TimeBreakdown timeBreakdown() const;

@@ -5,6 +5,7 @@
 #include "acceleration/ConstantRelaxation.hpp"
 #include "acceleration/IQNILSAcceleration.hpp"
 #include "acceleration/IQNIMVJAcceleration.hpp"
+#include "com/ByteReader.hpp"
 #include "util/Check.hpp"
 
 namespace couplet::acceleration {
@@ -87,6 +88,13 @@ void checkQuasiNewton(const Settings &s, Eigen::Index n)
 }
 
 } // namespace
+
+void Acceleration::readHistory(com::ByteReader &in)
+{
+  COUPLET_CHECK(in.atEnd(), "the coupling state holds the history of a quasi-Newton acceleration, but this run's "
+                "acceleration is a relaxation; restart with the configuration of the earlier run, or delete the "
+                "coupling state file to restart without the history");
+}
 
 void Acceleration::accelerateInPlace(const Eigen::VectorXd &x, Eigen::VectorXd &values)
 {

@@ -8,6 +8,11 @@
 #include <string>
 #include <vector>
 
+namespace couplet::com {
+class ByteReader;
+class ByteWriter;
+} // namespace couplet::com
+
 namespace couplet::acceleration {
 
 /// One coupling data field inside the concatenated iteration vector.
@@ -80,6 +85,15 @@ public:
   virtual void windowConverged() = 0;
 
   virtual Statistics statistics() const { return {}; }
+
+  /// Couplet extension, for restarts: what the next windows build on (the quasi-Newton
+  /// columns kept after windowConverged(), the preconditioner's weights). Nothing for the
+  /// relaxations, which start every window afresh.
+  virtual void writeHistory(com::ByteWriter & /*out*/) const {}
+  /// Takes over what writeHistory() wrote, before the first window of a restarted run.
+  /// @throws couplet::Error if it was written by another kind of acceleration or for
+  ///         another interface size
+  virtual void readHistory(com::ByteReader &in);
 };
 
 /// Builds the acceleration of the given type. Throws couplet::Error on inconsistent

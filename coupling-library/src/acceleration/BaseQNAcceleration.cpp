@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 #include "acceleration/BaseQNAcceleration.hpp"
 
+#include "com/ByteReader.hpp"
+#include "com/ByteWriter.hpp"
 #include "util/Check.hpp"
 
 #include <algorithm>
@@ -223,6 +225,72 @@ void BaseQNAcceleration::windowConverged()
 }
 
 Statistics BaseQNAcceleration::statistics() const { return _statistics; }
+
+namespace {
+constexpr std::uint32_t historyTag = 0x514e4831; // "QNH1"
+}
+
+void BaseQNAcceleration::writeHistory(com::ByteWriter &out) const
+{
+  COUPLET_CHECK(_firstIteration, "the quasi-Newton history can only be written between two time windows");
+  const int fields = static_cast<int>(_columns.fields());
+  out.writeU32(historyTag).writeU64(static_cast<std::uint64_t>(_size)).writeI32(fields).writeI32(_window);
+  out.writeDoubles(_preconditioner.weights()).writeI32(_preconditioner.completedWindows());
+  out.writeI32(_columns.cols());
+  for (int k = 0; k < _columns.cols(); ++k) {
+    out.writeI32(_columns.window(k));
+    for (int f = 0; f < fields; ++f) {
+      out.writeDoubles(_columns.column(f, k).data(), static_cast<std::size_t>(_size));
+    }
+  }
+}
+
+void BaseQNAcceleration::readHistory(com::ByteReader &in)
+{
+  COUPLET_CHECK(in.readU32() == historyTag, "the coupling state holds no quasi-Newton history, but this run "
+                "uses a quasi-Newton acceleration; restart with the configuration of the earlier run, or delete "
+                "the coupling state file to restart without the history");
+  const auto size = static_cast<Eigen::Index>(in.readU64());
+  const int fields = in.readI32();
+  COUPLET_CHECK(size == _size && fields == _columns.fields(),
+                "the coupling state's quasi-Newton history is for " << size << " values and " << fields
+                << " column fields, this run's acceleration has " << _size << " and " << _columns.fields()
+                << " (other meshes, data or acceleration type); delete the coupling state file to restart without it");
+  _window = in.readI32();
+  std::vector<double> weights = in.readDoubles();
+  const int completed = in.readI32();
+  COUPLET_CHECK(weights.size() == _preconditioner.weights().size(),
+                "the coupling state's preconditioner has " << weights.size() << " weights, this run's "
+                << _preconditioner.weights().size() << "; delete the coupling state file to restart without it");
+  _preconditioner.restore(std::move(weights), completed);
+  const int cols = in.readI32();
+  COUPLET_CHECK(cols >= 0, "malformed coupling state: " << cols << " columns");
+  std::vector<int> windows(static_cast<std::size_t>(cols));
+  std::vector<Eigen::MatrixXd> data(static_cast<std::size_t>(fields), Eigen::MatrixXd(_size, cols));
+  for (int k = 0; k < cols; ++k) {
+    windows[static_cast<std::size_t>(k)] = in.readI32();
+    for (int f = 0; f < fields; ++f) {
+      in.readDoublesInto(data[static_cast<std::size_t>(f)].col(k).data(), static_cast<std::size_t>(_size));
+    }
+  }
+  _columns.clear();
+  for (int k = cols - 1; k >= 0; --k) { // oldest first: insertFront() leaves the newest in front
+    _columns.insertFront(windows[static_cast<std::size_t>(k)]);
+    for (int f = 0; f < fields; ++f) {
+      _columns.column(f, 0) = data[static_cast<std::size_t>(f)].col(k);
+    }
+  }
+  // This run may keep fewer (max-used-iterations, time-windows-reused changed between the parts).
+  while (_columns.cols() > 0 && (_columns.cols() > _settings.maxUsedIterations ||
+                                 _columns.window(_columns.cols() - 1) < _window - _settings.timeWindowsReused)) {
+    _columns.remove(_columns.cols() - 1);
+  }
+  rebuildQR(0.0); // the columns passed the filter in the earlier run
+  _firstIteration = true;
+  _statistics = Statistics{};
+  _statistics.columns = _columns.cols();
+  onColumnsRetained();
+}
 
 void BaseQNAcceleration::leastSquaresCoefficients(const Eigen::VectorXd &residual, Eigen::VectorXd &alpha)
 {

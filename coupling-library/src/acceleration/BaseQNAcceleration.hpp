@@ -26,6 +26,10 @@ public:
   void accelerateInPlace(const Eigen::VectorXd &x, Eigen::VectorXd &values) final;
   void windowConverged() final;
   Statistics statistics() const override;
+  /// The columns kept for the next windows (all fields, with their windows), the window
+  /// count and the preconditioner's state; readHistory() rebuilds the QR from them.
+  void writeHistory(com::ByteWriter &out) const override;
+  void readHistory(com::ByteReader &in) override;
 
 protected:
   static constexpr int fieldV = 0;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 namespace couplet::acceleration {
 
@@ -86,6 +87,15 @@ bool BlockPreconditioner::update(bool firstIteration, const Eigen::VectorXd &x,
 void BlockPreconditioner::windowConverged()
 {
   ++_completedWindows;
+  std::fill(_residualSums.begin(), _residualSums.end(), 0.0);
+}
+
+void BlockPreconditioner::restore(std::vector<double> weights, int completedWindows)
+{
+  if (_type != Preconditioner::Constant) { // constant: this run's scaling, whatever the earlier run used
+    _weights = std::move(weights);
+  }
+  _completedWindows = completedWindows;
   std::fill(_residualSums.begin(), _residualSums.end(), 0.0);
 }
 

@@ -40,6 +40,10 @@ public:
   const std::vector<double> &weights() const { return _weights; }
   const std::vector<Block> &blocks() const { return _blocks; }
   bool frozen() const { return _freezeAfter >= 0 && _completedWindows >= _freezeAfter; }
+  int completedWindows() const { return _completedWindows; }
+  /// A restart continues with the weights and window count of the earlier run.
+  /// @pre weights.size() == blocks().size()
+  void restore(std::vector<double> weights, int completedWindows);
 
 private:
   bool takeOver(const std::vector<double> &candidate);

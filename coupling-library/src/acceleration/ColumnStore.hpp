@@ -18,6 +18,7 @@ public:
 
   int cols() const { return static_cast<int>(_slot.size()); }
   Eigen::Index rows() const { return _rows; }
+  int fields() const { return static_cast<int>(_data.size()); }
 
   /// Makes room for a new column 0 (all fields); the caller fills it through column().
   /// @param window the time window the column belongs to

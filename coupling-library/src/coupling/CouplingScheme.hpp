@@ -56,6 +56,14 @@ public:
 
   void finalize();
 
+  /// Couplet extension, for restarts: appends what the next windows build on (the
+  /// extrapolation's window-end values, the acceleration's history) to @p out.
+  /// @pre initialized, at the start of a time window
+  void writeState(com::ByteWriter &out) const;
+  /// Before initialize() of a restarted run: the bytes of writeState() at the start time,
+  /// taken over by initialize(), which throws couplet::Error if they do not fit this scheme.
+  void restoreState(std::vector<std::uint8_t> state) { _pendingState = std::move(state); }
+
   /// Called whenever received data changed (received, accelerated or moved to the next
   /// window), so the participant can map them to the meshes it reads from. Samples at
   /// times up to the argument are unchanged since the previous call.
@@ -90,6 +98,10 @@ private:
   void moveToNextWindow();
   void setUpExtrapolation();
   void extrapolateNextWindow();
+  /// The extrapolated first guess of the window about to start, as the input of its first
+  /// iteration (received data) and the previous iteration of the second's measures.
+  void applyGuess(CouplingData &data, const WindowExtrapolation &extrapolation);
+  void takeOverState();
   void repeatWindow();
   void checkEnd();
   double windowEnd() const { return _windowStart + _windowSize; }
@@ -127,6 +139,7 @@ private:
   bool _readCheckpoint = false;
   bool _initialized = false;
   bool _converged = false;  ///< the last iteration met the measures (told to the first)
+  std::vector<std::uint8_t> _pendingState;  ///< restoreState() until initialize()
   std::function<void(double)> _onReceive;
   util::Stopwatch _windowClock;
   util::Stopwatch _runClock;

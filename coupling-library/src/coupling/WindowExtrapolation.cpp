@@ -4,6 +4,7 @@
 #include "util/Check.hpp"
 
 #include <algorithm>
+#include <utility>
 
 namespace couplet::coupling {
 
@@ -21,6 +22,11 @@ void WindowExtrapolation::record(const Eigen::VectorXd &windowEnd) {
   } else {
     _ends.push_front(windowEnd);
   }
+}
+
+void WindowExtrapolation::restore(std::deque<Eigen::VectorXd> ends) {
+  while (ends.size() > static_cast<std::size_t>(_order) + 1) ends.pop_back();
+  _ends = std::move(ends);
 }
 
 int WindowExtrapolation::usableOrder() const {

@@ -27,6 +27,10 @@ public:
   int usableOrder() const;
   /// The guess for the next window's end; needs usableOrder() >= 1.
   Eigen::VectorXd predict() const;
+  /// The recorded window ends, newest first (for the coupling state of a restart).
+  const std::deque<Eigen::VectorXd> &ends() const { return _ends; }
+  /// A restart continues with the ends of the earlier run (the newest order() + 1 kept).
+  void restore(std::deque<Eigen::VectorXd> ends);
 
 private:
   int _order;

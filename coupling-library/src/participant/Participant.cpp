@@ -35,6 +35,8 @@ int Participant::getDataDimensions(std::string_view mesh, std::string_view data)
 }
 bool Participant::isCouplingOngoing() const { return _impl->isCouplingOngoing(); }
 void Participant::setStartTime(double time) { _impl->setStartTime(time); }
+void Participant::writeCouplingState(std::string_view path) const { _impl->writeCouplingState(path); }
+void Participant::readCouplingState(std::string_view path) { _impl->readCouplingState(path); }
 TimeBreakdown Participant::timeBreakdown() const { return _impl->timeBreakdown(); }
 bool Participant::isTimeWindowComplete() const { return _impl->isTimeWindowComplete(); }
 double Participant::getMaxTimeStepSize() const { return _impl->maxTimeStepSize(); }

@@ -3,7 +3,9 @@
 
 #include "com/Connect.hpp"
 #include "config/ConfigurationReader.hpp"
+#include "com/ByteWriter.hpp"
 #include "participant/AccelerationFactory.hpp"
+#include "participant/CouplingStateFile.hpp"
 #include "participant/MappingFactory.hpp"
 #include "participant/MeshExchange.hpp"
 #include "util/Check.hpp"
@@ -181,6 +183,31 @@ void ParticipantImpl::setStartTime(double time) {
   _startTime = time;
 }
 
+void ParticipantImpl::writeCouplingState(std::string_view path) const {
+  requireState(State::Initialized, "writeCouplingState()");
+  participant::CouplingStateFile file;
+  file.participant = _name;
+  file.time = _scheme->time();
+  com::ByteWriter state;
+  _scheme->writeState(state);
+  file.state = state.take();
+  file.write(std::string(path));
+}
+
+void ParticipantImpl::readCouplingState(std::string_view path) {
+  requireState(State::Constructed, "readCouplingState()");
+  COUPLET_CHECK(_startTime, "readCouplingState(\"" << path << "\"): call setStartTime() first; the coupling "
+                "history continues a restarted run");
+  participant::CouplingStateFile file = participant::CouplingStateFile::read(std::string(path));
+  COUPLET_CHECK(file.participant == _name, path << " is the coupling state of participant '" << file.participant
+                                                << "', not of '" << _name << "'");
+  COUPLET_CHECK(std::abs(file.time - *_startTime) <= 1e-9 * std::max(1.0, std::abs(*_startTime)),
+                path << " is the coupling state of t = " << file.time << ", but the run restarts at t = "
+                     << *_startTime << "; restart from the restart files of that time, or delete " << path
+                     << " to restart without the coupling history");
+  _couplingState = std::move(file.state);
+}
+
 bool ParticipantImpl::requiresInitialData() {
   requireState(State::Constructed, "requiresInitialData()");
   for (const auto &e : _schemeConfig->exchanges)
@@ -209,6 +236,7 @@ void ParticipantImpl::initialize() {
   // Initial data the solver wrote before initialize() become the samples at t = 0 (at
   // the restart time of a restarted run).
   storeWrittenSamples(_startTime.value_or(0.0));
+  if (!_couplingState.empty()) _scheme->restoreState(std::move(_couplingState));
   _scheme->initialize();
   setUpOutput();
   _state = State::Initialized;

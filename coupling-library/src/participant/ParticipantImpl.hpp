@@ -52,6 +52,8 @@ public:
                 span<double> values) const;
 
   void setStartTime(double time);
+  void writeCouplingState(std::string_view path) const;
+  void readCouplingState(std::string_view path);
   TimeBreakdown timeBreakdown() const;
 
   /// Runs `action`; on couplet::Error tells the peer (if connected) before rethrowing.
@@ -91,6 +93,7 @@ private:
   const config::CouplingSchemeConfig *_schemeConfig = nullptr;
   State _state = State::Constructed;
   std::optional<double> _startTime;  ///< a restarted run (setStartTime)
+  std::vector<std::uint8_t> _couplingState;  ///< readCouplingState(), for the scheme
 
   std::map<std::string, std::unique_ptr<mesh::Mesh>, std::less<>> _meshes;
   std::map<std::pair<std::string, std::string>, std::unique_ptr<participant::DataSlot>> _slots;

@@ -94,11 +94,14 @@ def main():
     try:
         run(build)
         whole = rows(TIP)
+        whole_iterations = rows(ITERATIONS)
         run(build, "--max-time", "0.1")
         run(build, "--restart")
         parts = rows(TIP)
         iterations = rows(ITERATIONS)
         check_restart_logs()
+        expect_in("solid/Solid.log", ["adapter: the coupling history continues from flap.restart.coupling"])
+        expect_in("fluid/Fluid.log", ["adapter: the coupling history continues from results/fluid.restart.coupling"])
         run(build, "--flow-first", "0.1")
         check_flow_first()
         released = rows(TIP)
@@ -123,6 +126,12 @@ def main():
         fail("the restarted run does not continue the run through")
     if [int(r[0]) for r in iterations] != list(range(1, 21)):
         fail("the iterations log must list windows 1-20 once each across the restart")
+    # With the coupling history (extrapolation, quasi-Newton columns) carried over, the
+    # windows after the restart iterate as in the run through.
+    through, restarted = [int(r[2]) for r in whole_iterations], [int(r[2]) for r in iterations]
+    print(f"iterations per window, through: {through}\n                    in two parts: {restarted}")
+    if restarted != through:
+        fail("the restarted run must iterate as the run through (the coupling history continues)")
     with open(os.path.join(FLAP, "run-parts.txt")) as f:
         if len([line for line in f if line.startswith("part ")]) != 2:
             fail("run-parts.txt must list the two parts")

@@ -4,6 +4,7 @@ couplet_add_unit_test(NAME test-acceleration SOURCES
   BlockPreconditionerTest.cpp
   ConvergenceTest.cpp
   FilterAndDropTest.cpp
+  HistoryTest.cpp
   InPlaceTest.cpp
   RestartTest.cpp
   SettingsTest.cpp)

@@ -21,6 +21,15 @@ public:
   /// True when the solver starts from its initial conditions later than t = 0 (--start-time):
   /// the coupling starts at time() too. Solvers without it refuse --start-time.
   virtual bool startsLater() const { return false; }
+  /// Where the solver writes its restart files (empty: it has none). The loop writes the
+  /// coupling history next to it, as `<file>.coupling` (Participant::writeCouplingState),
+  /// whenever restartsWritten() grows.
+  virtual std::string restartFile() const { return {}; }
+  /// How many restart files the solver has written so far.
+  virtual int restartsWritten() const { return 0; }
+  /// The restart file a restarted solver continued from: the loop continues the coupling
+  /// history of `<file>.coupling` when it is there (Participant::readCouplingState).
+  virtual std::string restartSource() const { return {}; }
   /// Registers the interface meshes (before initialize()).
   virtual void defineMeshes(Participant &participant) = 0;
   /// Writes the write-data of the current state (after a step, or as initial data).

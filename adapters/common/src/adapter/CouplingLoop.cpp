@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <ostream>
 
 namespace couplet::adapter {
@@ -24,6 +25,15 @@ private:
   double &_total;
   Clock::time_point _start;
 };
+
+/// Writes the coupling history next to each restart file the solver wrote since the last call.
+void writeCouplingStateIfDue(const CoupledSolver &solver, const Participant &participant, int &written)
+{
+  if (solver.restartsWritten() == written || solver.restartFile().empty())
+    return;
+  participant.writeCouplingState(solver.restartFile() + ".coupling");
+  written = solver.restartsWritten();
+}
 
 std::string line(const char *fmt, double a, double b = 0.0, double c = 0.0)
 {
@@ -46,6 +56,17 @@ int CouplingLoop::run(const AdapterConfig &config, CoupledSolver &solver, std::o
     log << "adapter: the coupling " << (solver.restarted() ? "continues" : "starts") << " at t = " << solver.time()
         << (solver.restarted() ? " (restart)\n" : " (from the initial conditions, --start-time)\n");
   }
+  if (solver.restarted() && !solver.restartSource().empty()) {
+    const std::string history = solver.restartSource() + ".coupling";
+    if (std::filesystem::exists(history)) {
+      participant.readCouplingState(history);
+      log << "adapter: the coupling history continues from " << history << "\n";
+    } else {
+      log << "adapter: no coupling history " << history << " (a restart file of an older Couplet): the first "
+          << "window starts from the restart state as it is, the acceleration without columns\n";
+    }
+  }
+  int statesWritten = solver.restartsWritten();
   {
     Stopwatch w(data);
     solver.defineMeshes(participant);
@@ -99,6 +120,10 @@ int CouplingLoop::run(const AdapterConfig &config, CoupledSolver &solver, std::o
       Stopwatch w(solve);
       solver.windowComplete();
     }
+    {
+      Stopwatch w(coupling);
+      writeCouplingStateIfDue(solver, participant, statesWritten);
+    }
     const double now = std::chrono::duration<double>(Clock::now() - start).count();
     log << "adapter: window " << windows << line("  t %.6g  iterations %.0f  %.3f s", solver.time(), iterations,
                                                  now - windowStart)
@@ -113,6 +138,7 @@ int CouplingLoop::run(const AdapterConfig &config, CoupledSolver &solver, std::o
   }
   {
     Stopwatch w(coupling);
+    writeCouplingStateIfDue(solver, participant, statesWritten);
     participant.finalize();
   }
   const double total = std::chrono::duration<double>(Clock::now() - start).count();

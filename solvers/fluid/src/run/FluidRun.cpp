@@ -75,6 +75,7 @@ FluidRun::FluidRun(const std::string &caseFile, std::ostream &log, std::optional
   std::optional<double> restartTime;
   if (restart) {
     const std::filesystem::path file = restart->empty() ? _restartPath : std::filesystem::path(*restart);
+    _restartSource = file;
     _solver->restoreState(output::FlowStateFile::read(file, _fingerprint));
     restartTime = _solver->time();
     if (*restartTime >= _config.time.end - 1e-9 * _config.time.step)
@@ -175,7 +176,11 @@ void FluidRun::writeRestartIfDue()
 void FluidRun::writeRestart()
 {
   output::FlowStateFile::write(_restartPath, _solver->saveState(), _fingerprint);
+  // The coupling history next to the file replaced belongs to it; a coupled run's adapter
+  // writes the one of this file (adapter::CoupledSolver::restartFile).
+  std::filesystem::remove(_restartPath.string() + ".coupling");
   _lastRestartTime = _solver->time();
+  ++_restartsWritten;
 }
 
 void FluidRun::writeOutput(bool final)

@@ -59,12 +59,17 @@ public:
   void writeOutput(bool final = false);
   /// The summary of the run so far (steps, wall time, time per step).
   void printSummary();
-  /// Writes the solver's state to restartPath() (replacing the last one).
+  /// Writes the solver's state to restartPath() (replacing the last one, and removing the
+  /// coupling history `<restartPath()>.coupling` that an adapter wrote next to that one).
   void writeRestart();
   /// writeRestart() when `output.restart-interval` says one is due at the current time.
   void writeRestartIfDue();
   /// The time of the last restart file written (or read), or -1e300 before any.
   double lastRestartTime() const { return _lastRestartTime; }
+  /// How many restart files this run has written (an adapter writes its coupling state with each).
+  int restartsWritten() const { return _restartsWritten; }
+  /// The restart file the run continued from (empty without a restart).
+  const std::filesystem::path &restartSource() const { return _restartSource; }
   /// True when the run continues from a restart file.
   bool restarted() const { return _restarted; }
   /// `<output directory>/<case>.restart`
@@ -82,6 +87,8 @@ private:
   std::filesystem::path _restartPath;
   double _nextVtu = 0.0, _nextRestart = 0.0;
   double _lastRestartTime = -1e300;
+  int _restartsWritten = 0;
+  std::filesystem::path _restartSource;
   bool _restarted = false;
   double _end = 0.0;
   double _lastForceTime = -1e300, _lastVtuTime = -1e300;

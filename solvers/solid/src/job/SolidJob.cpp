@@ -72,8 +72,10 @@ SolidJob::SolidJob(const std::string &deck, std::ostream &log, std::optional<std
           _model, _job, output::OutputOptions{output::VtuFormat::AppendedBase64, &log})),
       _fingerprint(restart::ModelFingerprint::of(_model)), _restartPath(_job + ".restart")
 {
-  if (restart)
-    readRestart(restart->empty() ? _restartPath : std::filesystem::path(*restart));
+  if (restart) {
+    _restartSource = restart->empty() ? _restartPath : std::filesystem::path(*restart);
+    readRestart(_restartSource);
+  }
 }
 
 SolidJob::~SolidJob() = default;
@@ -217,6 +219,10 @@ void SolidJob::writeRestart(const analysis::StructureSolver &solver)
   d.stepIterations = _stepIterations;
   d.outputs = _output->fileSizes();
   restart::RestartFile::write(_restartPath, d, _fingerprint);
+  // The coupling history next to the file replaced belongs to it; a coupled run's adapter
+  // writes the one of this file (adapter::CoupledSolver::restartFile).
+  std::filesystem::remove(_restartPath.string() + ".coupling");
+  ++_restartsWritten;
   if (!_lastRestart)
     _log << "  writing " << _restartPath.string() << "\n";
   _lastRestart = format("t = %.9g, step %zu, increment %d", d.state.totalTime, d.step + 1, d.state.increment);

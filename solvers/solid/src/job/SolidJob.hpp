@@ -52,6 +52,10 @@ public:
   /// `<job>.restart` next to the deck: where restart files are written (and read by
   /// default).
   const std::filesystem::path &restartPath() const { return _restartPath; }
+  /// How many restart files this job has written (an adapter writes its coupling state with each).
+  int restartsWritten() const { return _restartsWritten; }
+  /// The restart file the job continued from (empty without a restart).
+  const std::filesystem::path &restartSource() const { return _restartSource; }
   /// The first step to run: 0, or where a restart continues.
   std::size_t firstStep() const { return _firstStep; }
   /// The state at the end of the last step ended (endTimeStep), or that of a restart
@@ -81,7 +85,8 @@ public:
   /// the step and at its last one).
   void writeIncrement(const analysis::StructureSolver &solver, bool lastOfStep);
   /// Writes the state of @p solver (its last accepted increment) to restartPath() now,
-  /// with the sizes of the outputs written so far.
+  /// with the sizes of the outputs written so far; removes the coupling history
+  /// `<restartPath()>.coupling` an adapter wrote next to the file replaced.
   void writeRestart(const analysis::StructureSolver &solver);
   /// Ends the step: its final state becomes the start of the next step.
   void endTimeStep(const analysis::StructureSolver &solver);
@@ -106,6 +111,8 @@ private:
   std::optional<restart::RestartData> _resume; ///< until beginTimeStep(firstStep())
   analysis::IncrementControl _increments;     ///< run(): StepRunner's incrementation
   std::optional<std::string> _lastRestart;     ///< "t = ..., step K, increment I" of the last file
+  int _restartsWritten = 0;
+  std::filesystem::path _restartSource;
 };
 
 } // namespace couplet::solid::job
