@@ -32,6 +32,7 @@ acceleration::Settings accelerationSettings(const config::AccelerationConfig &c)
   case config::PreconditionerType::ResidualSum: s.preconditioner = Preconditioner::ResidualSum; break;
   }
   s.preconditionerFreezeAfter = c.preconditionerFreezeAfter;
+  s.preconditionerUpdateOnThreshold = c.preconditionerUpdateOnThreshold;
   s.alwaysBuildJacobian = c.alwaysBuildJacobian;
   switch (c.restartType) {
   case config::IMVJRestartType::NoRestart: s.restartMode = RestartMode::NoRestart; break;

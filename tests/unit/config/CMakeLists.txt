@@ -2,6 +2,7 @@
 couplet_add_unit_test(NAME test-config SOURCES
   ConfigTestSupport.cpp
   ValidConfigurationTest.cpp
+  AccelerationSettingsTest.cpp
   SyntaxErrorTest.cpp
   ValueErrorTest.cpp
   ReferenceErrorTest.cpp
