@@ -56,9 +56,15 @@
     <relative-convergence-measure data="Force" mesh="Solid-Mesh" limit="1e-3" />
     <relative-convergence-measure data="Displacement" mesh="Solid-Mesh" limit="1e-3" />
     <acceleration:IQN-ILS>
-      <data name="Displacement" mesh="Solid-Mesh" />
-      <data name="Force" mesh="Solid-Mesh" />
-      <preconditioner type="residual-sum" />
+      <!-- The displacement weighted 1e6 x the force (constant preconditioner: weight = 1 / scaling):
+           about sqrt(fluid gain / structure gain) = sqrt(4.3e6 N/m^2 / 2.5e-6 m^2/N) measured on
+           the quasi-Newton columns, so that a residual of either counts by what it does to the
+           other through the added mass. In the large swing 5.24 iterations per window instead
+           of 5.55 with residual-sum (whose weights froze at the first window's 1.8e6), on the
+           medium mesh 5.61 instead of 6.00; 3e4 and 1e8 cost 7.3 and 8.9 (README). -->
+      <data name="Displacement" mesh="Solid-Mesh" scaling="1e-6" />
+      <data name="Force" mesh="Solid-Mesh" scaling="1" />
+      <preconditioner type="constant" />
       <initial-relaxation value="0.1" />
       <!-- 200 columns from 20 windows: 50 columns kept only the last 5 windows (9.3 iterations
            per window just after the release at 2 s). 800 columns from 80 windows take fewer
