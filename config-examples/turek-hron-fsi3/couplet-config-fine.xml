@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8" ?>
 <!-- Turek-Hron FSI3, fine: couplet-fluid (65503 cells) and couplet-solid (40 x 4 C3D20R), window 0.0005 s,
-     parallel-implicit with IQN-ILS (preCICE v3 dialect).
+     serial-implicit with IQN-ILS on the displacement (preCICE v3 dialect).
      The fluid maps both ways: its face forces onto the structure's nodes (conservative), the
      structure's displacements onto its flap points (consistent). 2D meshes: x, y; forces per
      unit depth. -->
@@ -42,7 +42,14 @@
 
   <m2n:sockets acceptor="Fluid" connector="Solid" exchange-directory=".." />
 
-  <coupling-scheme:parallel-implicit>
+  <!-- Serial: the fluid first, the structure on its forces, the displacement accelerated. On
+       the medium mesh released at 2 s, 4.30 iterations per window to 3.31 s against 5.26 in
+       parallel with the same history: 20-30 % fewer while the swing grows, about as many once
+       it is large. An iteration costs the structure's solve on top of the fluid's (14 % on this
+       mesh, where the structure waited 85 % of the time in the parallel scheme). The parallel
+       scheme's tuned weighting (displacement 1e6 x force, README) gave 5.24 in the large swing
+       on this mesh, but more than 800 / 80 in the small one. -->
+  <coupling-scheme:serial-implicit>
     <participants first="Fluid" second="Solid" />
     <max-time value="7.0" />
     <time-window-size value="0.0005" />
@@ -56,15 +63,8 @@
     <relative-convergence-measure data="Force" mesh="Solid-Mesh" limit="1e-3" />
     <relative-convergence-measure data="Displacement" mesh="Solid-Mesh" limit="1e-3" />
     <acceleration:IQN-ILS>
-      <!-- The displacement weighted 1e6 x the force (constant preconditioner: weight = 1 / scaling):
-           about sqrt(fluid gain / structure gain) = sqrt(4.3e6 N/m^2 / 2.5e-6 m^2/N) measured on
-           the quasi-Newton columns, so that a residual of either counts by what it does to the
-           other through the added mass. In the large swing 5.24 iterations per window instead
-           of 5.55 with residual-sum (whose weights froze at the first window's 1.8e6), on the
-           medium mesh 5.61 instead of 6.00; 3e4 and 1e8 cost 7.3 and 8.9 (README). -->
-      <data name="Displacement" mesh="Solid-Mesh" scaling="1e-6" />
-      <data name="Force" mesh="Solid-Mesh" scaling="1" />
-      <preconditioner type="constant" />
+      <data name="Displacement" mesh="Solid-Mesh" />
+      <preconditioner type="residual-sum" />
       <initial-relaxation value="0.1" />
       <!-- 200 columns from 20 windows: 50 columns kept only the last 5 windows (9.3 iterations
            per window just after the release at 2 s). 800 columns from 80 windows take fewer
@@ -75,5 +75,5 @@
       <time-windows-reused value="20" />
       <filter type="QR2" limit="1e-3" />
     </acceleration:IQN-ILS>
-  </coupling-scheme:parallel-implicit>
+  </coupling-scheme:serial-implicit>
 </precice-configuration>
