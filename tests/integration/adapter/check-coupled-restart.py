@@ -9,7 +9,9 @@ displacement); the watch-point and iteration logs continue, and run-parts.txt ha
 Then `run --flow-first 0.1`: the flow alone to t = 0.1 (couplet-fluid --end-time), coupled from
 there (couplet-fluid --restart, couplet-solid --start-time 0.1): the logs start at t = 0.1 with
 the flap at rest, the forces before it are the held flap's. The same with the flow alone as a part
-of its own (`run --flow-first 0.1 --max-time 0.1`, then `run --restart`).
+of its own (`run --flow-first 0.1 --max-time 0.1`, then `run --restart`). Last, once through
+and in two parts again, serial-implicit with the quadratic guess (<extrapolation-order
+value="2"/>): the history then also holds the window ends the guess is extrapolated from.
 It runs in the case folder (the runner writes there), with a coupling config of its own."""
 import os
 import re
@@ -136,6 +138,37 @@ def main():
         if len([line for line in f if line.startswith("part ")]) != 2:
             fail("run-parts.txt must list the two parts")
     print("coupled restart: PASS")
+    check_serial_with_guess(build, text)
+
+
+def check_serial_with_guess(build, text):
+    """Through and in two parts with serial-implicit, the displacement accelerated and the
+    quadratic guess: the same iterations in every window and the same tip to 1e-6."""
+    serial = text.replace("coupling-scheme:parallel-implicit", "coupling-scheme:serial-implicit")
+    serial = serial.replace('      <data name="Force" mesh="Solid-Mesh" />\n', "")
+    serial = serial.replace('<max-iterations value="200" />', '<max-iterations value="200" />\n    '
+                            '<extrapolation-order value="2" />')
+    if "serial-implicit" not in serial or "extrapolation-order" not in serial or serial.count("<data name") != 1:
+        fail("could not make the serial-implicit variant of the flap's config")
+    with open(os.path.join(FLAP, CONFIG), "w") as f:
+        f.write(serial)
+    try:
+        run(build)
+        whole, whole_iterations = rows(TIP), rows(ITERATIONS)
+        run(build, "--max-time", "0.1")
+        run(build, "--restart")
+        parts, iterations = rows(TIP), rows(ITERATIONS)
+        expect_in("fluid/Fluid.log", ["adapter: the coupling history continues from results/fluid.restart.coupling"])
+    finally:
+        os.remove(os.path.join(FLAP, CONFIG))
+    through, restarted = [int(r[2]) for r in whole_iterations], [int(r[2]) for r in iterations]
+    scale = max(abs(r[3]) for r in whole)
+    worst = max(abs(a[3] - b[3]) for a, b in zip(whole, parts)) / scale
+    print(f"serial-implicit, quadratic guess: iterations through {through}\n"
+          f"                                  in two parts {restarted}; tip difference {worst:.2e}")
+    if len(whole) != 21 or len(parts) != 21 or worst > 1e-6 or restarted != through:
+        fail("serial-implicit with the quadratic guess: the restarted run must iterate as the run through")
+    print("serial-implicit restart with the guess's history: PASS")
 
 
 if __name__ == "__main__":
