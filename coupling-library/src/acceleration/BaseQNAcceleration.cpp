@@ -198,6 +198,16 @@ void BaseQNAcceleration::applyFilter(bool weightsChanged, bool inserted)
   }
 }
 
+void BaseQNAcceleration::dropOldWindows()
+{
+  // Keep the columns of the last timeWindowsReused completed windows.
+  const int oldestKept = _window - _settings.timeWindowsReused;
+  while (_columns.cols() > 0 && _columns.window(_columns.cols() - 1) < oldestKept) {
+    removeColumn(_columns.cols() - 1, _statistics.droppedColumns);
+    ++_statistics.totalDroppedColumns;
+  }
+}
+
 void BaseQNAcceleration::dropByMaxUsedIterations()
 {
   while (_columns.cols() > _settings.maxUsedIterations) {
@@ -213,12 +223,7 @@ void BaseQNAcceleration::windowConverged()
   ++_window;
   _statistics.deletedColumns = 0;
   _statistics.droppedColumns = 0;
-  // Keep the columns of the last timeWindowsReused completed windows.
-  const int oldestKept = _window - _settings.timeWindowsReused;
-  while (_columns.cols() > 0 && _columns.window(_columns.cols() - 1) < oldestKept) {
-    removeColumn(_columns.cols() - 1, _statistics.droppedColumns);
-    ++_statistics.totalDroppedColumns;
-  }
+  dropOldWindows();
   _statistics.columns = _columns.cols();
   onColumnsRetained();
   _firstIteration = true;
@@ -280,12 +285,10 @@ void BaseQNAcceleration::readHistory(com::ByteReader &in)
       _columns.column(f, 0) = data[static_cast<std::size_t>(f)].col(k);
     }
   }
-  // This run may keep fewer (max-used-iterations, time-windows-reused changed between the parts).
-  while (_columns.cols() > 0 && (_columns.cols() > _settings.maxUsedIterations ||
-                                 _columns.window(_columns.cols() - 1) < _window - _settings.timeWindowsReused)) {
-    _columns.remove(_columns.cols() - 1);
-  }
   rebuildQR(0.0); // the columns passed the filter in the earlier run
+  // This run may keep fewer (max-used-iterations, time-windows-reused changed between the parts).
+  dropOldWindows();
+  dropByMaxUsedIterations();
   _firstIteration = true;
   _statistics = Statistics{};
   _statistics.columns = _columns.cols();

@@ -74,6 +74,8 @@ private:
   void applyFilter(bool weightsChanged, bool inserted);
   void removeColumn(int k, int &counter);
   void dropByMaxUsedIterations();
+  /// Drops the columns of windows older than the last timeWindowsReused completed ones.
+  void dropOldWindows();
 
   Settings _settings;
   Eigen::Index _size;
